@@ -11,7 +11,7 @@
 //!   them into screen tiles, and rasterizes tile by tile at the next flush point. Its
 //!   output is bit-identical to the immediate back end's: see `bins.rs`.
 //!
-//! Both rasterize through the same three functions here ([`triangle_fragments`],
+//! Both rasterize through the same three functions here ([`triangle`],
 //! [`line_fragments`], [`point_fragments`]), which take the rectangle to produce fragments in as an
 //! argument: the draw's bounds (scissor ∩ window) for the immediate back end, those
 //! bounds ∩ one tile for the binned one. The rasterizers compute every fragment from
@@ -26,8 +26,9 @@
 use super::clear::PixelRect;
 use super::fragment::{self, FragmentState};
 use super::framebuffer::RenderTarget;
+use super::quad::Kernel;
 use super::raster::{self, Fragment, line::StippleCounter};
-use super::vertex::{Varyings, slot};
+use super::vertex::{MAX_VARYINGS, Varyings, slot};
 use super::viewport::WindowVertex;
 use crate::state::polygon::STIPPLE_SIZE;
 
@@ -69,6 +70,9 @@ pub const FLAT_VARYINGS: usize = slot::FOG;
 #[derive(Debug, Clone, PartialEq)]
 pub struct RasterState {
     pub fragment: FragmentState,
+    /// The fragment core loop the draw's triangles are shaded with
+    /// ([`Kernel::select`] of `fragment`).
+    pub kernel: Kernel,
     /// How many varyings the rasterizers interpolate.
     pub varying_count: usize,
     pub line: raster::line::LineStyle,
@@ -102,13 +106,6 @@ pub fn intersect(a: PixelRect, b: PixelRect) -> PixelRect {
     PixelRect { x0: a.x0.max(b.x0), y0: a.y0.max(b.y0), x1: a.x1.min(b.x1), y1: a.y1.min(b.y1) }
 }
 
-/// Whether the stipple keeps a fragment at window (x, y) (§3.5.2: the pattern is
-/// anchored at the window origin).
-#[inline]
-fn stipple_keeps(pattern: &[u32; STIPPLE_SIZE], x: usize, y: usize) -> bool {
-    pattern[y % STIPPLE_SIZE] >> (x % STIPPLE_SIZE) & 1 != 0
-}
-
 /// Lines and points make front-facing fragments; those of a back-facing polygon drawn
 /// in LINE or POINT mode are back-facing (the two-sided stencil test reads it).
 #[inline]
@@ -116,7 +113,28 @@ fn faced(front: bool, f: &Fragment, emit: &mut impl FnMut(&Fragment)) {
     if front { emit(f) } else { emit(&Fragment { front_facing: false, ..*f }) }
 }
 
-/// The fragments of a filled triangle inside `bounds`, polygon stipple applied.
+/// Rasterizes a filled triangle into `target`, fragments inside `bounds` only, polygon
+/// stipple applied: set-up once, then its 8×8 blocks through the draw's fragment core
+/// loop (`quad.rs`).
+pub fn triangle(
+    state: &RasterState,
+    v: [&WindowVertex; 3],
+    flat: Option<&Varyings>,
+    front: bool,
+    bounds: PixelRect,
+    target: &mut RenderTarget,
+) {
+    let flat = flat.map(|f| (f, FLAT_VARYINGS));
+    let count = state.kernel.varyings_needed(state.varying_count);
+    let Some(tri) = raster::triangle::Triangle::new(v, count, flat, front, bounds) else { return };
+    let shader = state.kernel.shader(&tri);
+    tri.walk(state.polygon_stipple.as_ref(), |bx, by, mask| {
+        shader(target, &state.fragment, &tri, bx, by, mask)
+    });
+}
+
+/// The fragments of a filled triangle inside `bounds`, polygon stipple applied, one by
+/// one (for tests and tools: drawing goes through [`triangle`]).
 pub fn triangle_fragments(
     state: &RasterState,
     v: [&WindowVertex; 3],
@@ -126,14 +144,19 @@ pub fn triangle_fragments(
     mut emit: impl FnMut(&Fragment),
 ) {
     let flat = flat.map(|f| (f, FLAT_VARYINGS));
-    match &state.polygon_stipple {
-        None => raster::triangle::rasterize(v, state.varying_count, flat, front, bounds, emit),
-        Some(pattern) => raster::triangle::rasterize(v, state.varying_count, flat, front, bounds, |f| {
-            if stipple_keeps(pattern, f.x, f.y) {
-                emit(f)
-            }
-        }),
-    }
+    let Some(tri) = raster::triangle::Triangle::new(v, state.varying_count, flat, front, bounds) else {
+        return;
+    };
+    let mut f = Fragment { x: 0, y: 0, z: 0.0, varyings: [0.0; MAX_VARYINGS], front_facing: front };
+    tri.walk(state.polygon_stipple.as_ref(), |bx, by, mask| {
+        for bit in raster::triangle::BitIter(mask) {
+            let (x, y) = (bx + bit % raster::triangle::BLOCK, by + bit / raster::triangle::BLOCK);
+            let (fx, fy) = tri.offsets(x, y);
+            (f.x, f.y, f.z) = (x, y, tri.z.at(fx, fy));
+            tri.varyings_at(x, y, &mut f.varyings);
+            emit(&f);
+        }
+    });
 }
 
 /// The fragments of a segment inside `bounds`, stippled from `counter`, which advances
@@ -174,10 +197,7 @@ pub struct Immediate<'a> {
 
 impl PrimitiveSink for Immediate<'_> {
     fn triangle(&mut self, v: [&WindowVertex; 3], flat: Option<&Varyings>, front: bool) {
-        let (fb, state) = (&mut self.target, self.state);
-        triangle_fragments(state, v, flat, front, state.bounds, |f| {
-            fragment::process(fb, &state.fragment, f)
-        });
+        triangle(self.state, v, flat, front, self.state.bounds, &mut self.target);
     }
 
     fn line(

@@ -213,9 +213,7 @@ impl Bins {
         let flat = (p.flat != NO_FLAT).then(|| &self.flats[p.flat as usize]);
         let process = |f: &_| fragment::process(fb, &state.fragment, f);
         match p.shape {
-            Shape::Triangle => {
-                backend::triangle_fragments(state, [&v[0], &v[1], &v[2]], flat, p.front, bounds, process)
-            }
+            Shape::Triangle => backend::triangle(state, [&v[0], &v[1], &v[2]], flat, p.front, bounds, fb),
             Shape::Line { mut counter } => {
                 backend::line_fragments(state, &v[0], &v[1], flat, &mut counter, p.front, bounds, process)
             }

@@ -44,6 +44,7 @@ impl DrawState {
     pub fn raster_state(&self) -> RasterState {
         RasterState {
             fragment: self.fragment.clone(),
+            kernel: super::quad::Kernel::select(&self.fragment),
             varying_count: self.varying_count,
             line: self.line,
             point: self.point,

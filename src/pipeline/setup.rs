@@ -363,6 +363,7 @@ mod tests {
     fn run(setup: &PolygonSetup, p: &Pieces, face: Face) -> Vec<(usize, usize, f32, bool)> {
         let state = RasterState {
             fragment: FragmentState::new([true; 4], true, false),
+            kernel: crate::pipeline::quad::Kernel::General,
             varying_count: 0,
             line: raster::line::LineStyle::default(),
             point: raster::point::PointStyle::default(),

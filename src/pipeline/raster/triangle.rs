@@ -1,27 +1,46 @@
-//! Polygon rasterization (GL 2.1 §3.5.1) of triangles.
+//! Polygon rasterization (GL 2.1 §3.5.1) of triangles: set-up once per triangle, then a
+//! walk over 8×8 pixel blocks that hands the fragment core each block's coverage mask.
 //!
-//! Window coordinates snap to a fixed-point grid of [`SUBPIXEL_BITS`] fractional bits
-//! (1/256 pixel, as llvmpipe). A pixel is covered when its centre lies inside all three
-//! edges, evaluated exactly with integer edge functions
+//! **Coverage.** Window coordinates snap to a fixed-point grid of [`SUBPIXEL_BITS`]
+//! fractional bits (1/256 pixel, as llvmpipe). A pixel is covered when its centre lies
+//! inside all three edges, evaluated exactly with integer edge functions
 //! `E_ab(p) = (b − a) × (p − a)` (i64). A centre exactly on an edge belongs to the
 //! triangle only if that edge is a *bottom* or *left* edge in GL's y-up window
 //! coordinates — [`is_bottom_left`] — so two triangles sharing an edge cover each pixel
 //! on it exactly once. (This is the usual "top-left" rule of a y-down framebuffer seen
 //! from GL's y-up side; it is the rule Mesa's llvmpipe applies to OSMesa buffers.)
 //!
-//! Varyings interpolate perspective-correctly (§3.5.1, eq. 3.9): with barycentric
-//! weights λᵢ from the edge functions, `v = Σ λᵢ vᵢ/wᵢ ÷ Σ λᵢ/wᵢ`; depth interpolates
-//! linearly in window space, `z = Σ λᵢ zᵢ`.
+//! **Blocks.** [`Triangle::walk`] visits the [`BLOCK`] × [`BLOCK`] blocks aligned to
+//! multiples of 8 in window coordinates that the triangle's box (clipped to the
+//! fragment rectangle) touches. Each edge function is evaluated once at the block's
+//! corner: a block wholly outside an edge is skipped, an edge wholly inside needs no
+//! test, and only the edges crossing the block are tested per pixel. The result is a
+//! 64-bit mask, bit `8·ly + lx` for pixel (bx + lx, by + ly). The fragment core
+//! (`pipeline::quad`) shades the block as 2×2 quads.
+//!
+//! **Interpolation.** Every attribute is a [`Plane`] `a(x, y) = c + ∂a/∂x·Δx + ∂a/∂y·Δy`
+//! over the integer pixel offsets (Δx, Δy) from the pixel holding the first vertex,
+//! set up once per triangle (in f64, stored in f32). Depth is linear in window space
+//! (§3.5.1, `z = Σ λᵢ zᵢ`). Varyings interpolate perspective-correctly (eq. 3.9): the
+//! planes hold vᵢ/wᵢ and 1/wᵢ, and each fragment takes one reciprocal,
+//! `v = plane(v/w) · 1/plane(1/w)`; a triangle whose three w are equal (2D and
+//! orthographic drawing) is affine and interpolates vᵢ directly. A fragment's values are
+//! a function of the triangle and the pixel alone — never of the block, tile or rectangle
+//! that produced it — which is what keeps the binned back end bit-identical to the
+//! immediate one and a scalar evaluation equal to a lane-wise one.
 
-use super::Fragment;
 use crate::pipeline::clear::PixelRect;
-use crate::pipeline::vertex::Varyings;
+use crate::pipeline::vertex::{MAX_VARYINGS, Varyings};
 use crate::pipeline::viewport::WindowVertex;
 
 /// Fractional bits of the window-coordinate grid.
 pub const SUBPIXEL_BITS: u32 = 8;
 const ONE: f32 = (1 << SUBPIXEL_BITS) as f32;
 const HALF: i64 = 1 << (SUBPIXEL_BITS - 1);
+
+/// Edge of a rasterization block, in pixels. Tiles (`bins::TILE`) are multiples of it,
+/// so a block never straddles two tiles.
+pub const BLOCK: usize = 8;
 
 fn snap(v: f32) -> i64 {
     (v * ONE).round() as i64
@@ -35,104 +54,313 @@ pub fn is_bottom_left(dx: i64, dy: i64) -> bool {
     dy < 0 || (dy == 0 && dx > 0)
 }
 
-/// Rasterizes triangle (v0, v1, v2), either orientation; degenerate triangles produce
-/// nothing. Interpolates the first `count` varyings; `flat` replaces the first
-/// `flat_count` of them with the provoking vertex's (flat shading of colours).
-/// `front_facing` is stamped on every fragment (the caller decides facing).
-pub fn rasterize(
+/// An attribute linear in window space over integer pixel offsets from the triangle's
+/// origin pixel.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Plane {
+    /// The value at the centre of the origin pixel.
+    pub c: f32,
+    pub dx: f32,
+    pub dy: f32,
+}
+
+impl Plane {
+    /// The value at offset (fx, fy) (integers held exactly in f32). Every evaluation,
+    /// scalar or lane-wise, uses this expression in this order.
+    #[inline(always)]
+    pub fn at(&self, fx: f32, fy: f32) -> f32 {
+        self.c + self.dx * fx + self.dy * fy
+    }
+}
+
+/// One edge function: `E(x, y) = at_origin + x·step_x + y·step_y` at the centre of
+/// window pixel (x, y); the pixel is inside when `E + bias > 0`.
+#[derive(Debug, Clone, Copy)]
+struct Edge {
+    at_origin: i64,
+    step_x: i64,
+    step_y: i64,
+    bias: i64,
+}
+
+impl Edge {
+    #[inline]
+    fn at(&self, x: i64, y: i64) -> i64 {
+        self.at_origin + x * self.step_x + y * self.step_y
+    }
+
+    /// The least and greatest `E + bias` over the pixel centres of the block at (x, y).
+    #[inline]
+    fn range_over_block(&self, x: i64, y: i64) -> (i64, i64) {
+        let e = self.at(x, y) + self.bias;
+        let span = (BLOCK - 1) as i64;
+        let (sx, sy) = (self.step_x * span, self.step_y * span);
+        (e + sx.min(0) + sy.min(0), e + sx.max(0) + sy.max(0))
+    }
+
+    /// The coverage bits of this edge over the block at (x, y).
+    #[inline]
+    fn mask_over_block(&self, x: i64, y: i64) -> u64 {
+        let mut mask = 0u64;
+        let mut row = self.at(x, y) + self.bias;
+        for ly in 0..BLOCK {
+            let mut e = row;
+            for lx in 0..BLOCK {
+                mask |= ((e > 0) as u64) << (ly * BLOCK + lx);
+                e += self.step_x;
+            }
+            row += self.step_y;
+        }
+        mask
+    }
+}
+
+/// A triangle after set-up: its edges, the rectangle it may produce fragments in, and
+/// the planes of depth, 1/w and the varyings.
+#[derive(Debug, Clone)]
+pub struct Triangle {
+    edges: [Edge; 3],
+    /// The pixels of the triangle's box inside the caller's rectangle.
+    pub rect: PixelRect,
+    /// The origin pixel of the planes (the one holding the first vertex).
+    pub origin: (i64, i64),
+    pub z: Plane,
+    /// `None`: affine (equal w at the three vertices), the varying planes hold the
+    /// values themselves; else the plane of 1/w, and the varying planes hold v/w.
+    pub inv_w: Option<Plane>,
+    /// The first [`Triangle::varying_count`] varyings' planes.
+    pub varyings: [Plane; MAX_VARYINGS],
+    pub varying_count: usize,
+    /// Flat shading: the provoking vertex's first `n` varyings replace the interpolated
+    /// ones.
+    pub flat: Option<(Varyings, usize)>,
+    pub front_facing: bool,
+}
+
+impl Triangle {
+    /// Sets up triangle (v0, v1, v2), either orientation, for fragments inside
+    /// `bounds`, with planes for its first `count` varyings; `None` when it is
+    /// degenerate or covers no pixel centre of `bounds`' box.
+    pub fn new(
+        v: [&WindowVertex; 3],
+        count: usize,
+        flat: Option<(&Varyings, usize)>,
+        front_facing: bool,
+        bounds: PixelRect,
+    ) -> Option<Self> {
+        let p = v.map(|v| (snap(v.x), snap(v.y)));
+        let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
+        if area == 0 {
+            return None;
+        }
+        // Walk a counter-clockwise order so "inside" is E > 0 on every edge.
+        let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
+        let (p, v) = (order.map(|i| p[i]), order.map(|i| v[i]));
+
+        // Pixel box of the triangle, clipped to `bounds` (centres at x + ½).
+        let min_x = p[0].0.min(p[1].0).min(p[2].0);
+        let max_x = p[0].0.max(p[1].0).max(p[2].0);
+        let min_y = p[0].1.min(p[1].1).min(p[2].1);
+        let max_y = p[0].1.max(p[1].1).max(p[2].1);
+        // ⌈(c − ½)/ONE⌉ and ⌊(c − ½)/ONE⌋ in integers (the shift floors).
+        let to_pixel_lo = |c: i64| -((HALF - c) >> SUBPIXEL_BITS);
+        let to_pixel_hi = |c: i64| (c - HALF) >> SUBPIXEL_BITS;
+        let x0 = to_pixel_lo(min_x).max(bounds.x0 as i64);
+        let x1 = to_pixel_hi(max_x).min(bounds.x1 as i64 - 1);
+        let y0 = to_pixel_lo(min_y).max(bounds.y0 as i64);
+        let y1 = to_pixel_hi(max_y).min(bounds.y1 as i64 - 1);
+        if x0 > x1 || y0 > y1 {
+            return None;
+        }
+        let rect = PixelRect { x0: x0 as usize, y0: y0 as usize, x1: x1 as usize + 1, y1: y1 as usize + 1 };
+
+        // Edge i runs from p[i] to p[i+1]. The tie rule is a bias: E + bias > 0 with
+        // bias 1 on bottom-left edges (E ≥ 0) and 0 otherwise.
+        let edges = [0, 1, 2].map(|i| {
+            let (a, b) = (p[i], p[(i + 1) % 3]);
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            Edge {
+                at_origin: dx * (HALF - a.1) - dy * (HALF - a.0),
+                step_x: -dy << SUBPIXEL_BITS,
+                step_y: dx << SUBPIXEL_BITS,
+                bias: is_bottom_left(dx, dy) as i64,
+            }
+        });
+
+        // Planes over offsets from the origin pixel, in pixel units relative to p[0].
+        let origin = (p[0].0 >> SUBPIXEL_BITS, p[0].1 >> SUBPIXEL_BITS);
+        let rel = |q: (i64, i64)| ((q.0 - p[0].0) as f64 / ONE as f64, (q.1 - p[0].1) as f64 / ONE as f64);
+        let ((x1r, y1r), (x2r, y2r)) = (rel(p[1]), rel(p[2]));
+        let inv_area = 1.0 / (x1r * y2r - x2r * y1r);
+        let centre = rel((origin.0 * ONE as i64 + HALF, origin.1 * ONE as i64 + HALF));
+        let plane = |a: [f64; 3]| {
+            let (d1, d2) = (a[1] - a[0], a[2] - a[0]);
+            let dx = (d1 * y2r - d2 * y1r) * inv_area;
+            let dy = (d2 * x1r - d1 * x2r) * inv_area;
+            Plane { c: (a[0] + dx * centre.0 + dy * centre.1) as f32, dx: dx as f32, dy: dy as f32 }
+        };
+        let z = plane(v.map(|v| v.z as f64));
+        let affine = v[0].inv_w == v[1].inv_w && v[0].inv_w == v[2].inv_w;
+        let inv_w = (!affine).then(|| plane(v.map(|v| v.inv_w as f64)));
+        let varying_count = count.min(MAX_VARYINGS);
+        let mut varyings = [Plane::default(); MAX_VARYINGS];
+        for (k, out) in varyings.iter_mut().enumerate().take(varying_count) {
+            *out = if affine {
+                plane(v.map(|v| v.varyings[k] as f64))
+            } else {
+                plane(v.map(|v| v.varyings[k] as f64 * v.inv_w as f64))
+            };
+        }
+        Some(Triangle {
+            edges,
+            rect,
+            origin,
+            z,
+            inv_w,
+            varyings,
+            varying_count,
+            flat: flat.map(|(f, n)| (*f, n.min(MAX_VARYINGS))),
+            front_facing,
+        })
+    }
+
+    /// Visits every block holding a covered pixel of `rect`, bottom row of blocks first,
+    /// with its corner pixel and its coverage mask (bit `8·ly + lx`), the polygon stipple
+    /// (rows bottom-up, bit x = column x, anchored at the window origin, §3.5.2) applied
+    /// when given.
+    pub fn walk(&self, stipple: Option<&[u32; 32]>, mut block: impl FnMut(usize, usize, u64)) {
+        let r = self.rect;
+        let mut by = r.y0 & !(BLOCK - 1);
+        while by < r.y1 {
+            let rows = rows_mask(r.y0.saturating_sub(by), (r.y1 - by).min(BLOCK));
+            let mut bx = r.x0 & !(BLOCK - 1);
+            while bx < r.x1 {
+                let columns = columns_mask(r.x0.saturating_sub(bx), (r.x1 - bx).min(BLOCK));
+                let mut mask = rows & columns;
+                for edge in &self.edges {
+                    let (lo, hi) = edge.range_over_block(bx as i64, by as i64);
+                    if hi <= 0 {
+                        mask = 0;
+                        break;
+                    }
+                    if lo <= 0 {
+                        mask &= edge.mask_over_block(bx as i64, by as i64);
+                    }
+                }
+                if let (Some(pattern), true) = (stipple, mask != 0) {
+                    mask &= stipple_mask(pattern, bx, by);
+                }
+                if mask != 0 {
+                    block(bx, by, mask);
+                }
+                bx += BLOCK;
+            }
+            by += BLOCK;
+        }
+    }
+
+    /// The offsets (fx, fy) of window pixel (x, y) from the origin pixel.
+    #[inline(always)]
+    pub fn offsets(&self, x: usize, y: usize) -> (f32, f32) {
+        ((x as i64 - self.origin.0) as f32, (y as i64 - self.origin.1) as f32)
+    }
+
+    /// The interpolated varyings of the fragment at window pixel (x, y): the scalar
+    /// form of the fragment core's lane-wise evaluation, value for value.
+    pub fn varyings_at(&self, x: usize, y: usize, out: &mut Varyings) {
+        let (fx, fy) = self.offsets(x, y);
+        let count = self.varying_count.min(MAX_VARYINGS);
+        match self.inv_w {
+            None => {
+                for (o, plane) in out.iter_mut().zip(&self.varyings[..count]) {
+                    *o = plane.at(fx, fy);
+                }
+            }
+            Some(inv_w) => {
+                let w = 1.0 / inv_w.at(fx, fy);
+                for (o, plane) in out.iter_mut().zip(&self.varyings[..count]) {
+                    *o = plane.at(fx, fy) * w;
+                }
+            }
+        }
+        if let Some((provoking, n)) = &self.flat {
+            out[..*n].copy_from_slice(&provoking[..*n]);
+        }
+    }
+}
+
+/// Bits of the block rows [from, to).
+#[inline]
+fn rows_mask(from: usize, to: usize) -> u64 {
+    if to <= from {
+        return 0;
+    }
+    let ones = |n: usize| if n >= BLOCK { u64::MAX } else { (1u64 << (n * BLOCK)) - 1 };
+    ones(to) & !ones(from)
+}
+
+/// Bits of the block columns [from, to), in every row.
+#[inline]
+fn columns_mask(from: usize, to: usize) -> u64 {
+    if to <= from {
+        return 0;
+    }
+    let row = ((1u64 << to) - 1) & !((1u64 << from) - 1);
+    row * 0x0101_0101_0101_0101
+}
+
+/// The polygon stipple's bits over the block at (bx, by), bx a multiple of 8.
+#[inline]
+fn stipple_mask(pattern: &[u32; 32], bx: usize, by: usize) -> u64 {
+    let mut mask = 0u64;
+    for ly in 0..BLOCK {
+        let bits = (pattern[(by + ly) % 32] >> (bx % 32)) & 0xFF;
+        mask |= (bits as u64) << (ly * BLOCK);
+    }
+    mask
+}
+
+/// Rasterizes triangle (v0, v1, v2) fragment by fragment — the per-fragment form, for
+/// tests and tools; drawing goes through the fragment core's blocks. Emits
+/// (x, y, z, varyings) for each covered pixel centre inside `bounds`, block by block.
+pub fn fragments(
     v: [&WindowVertex; 3],
     count: usize,
     flat: Option<(&Varyings, usize)>,
-    front_facing: bool,
     bounds: PixelRect,
-    mut emit: impl FnMut(&Fragment),
+    mut emit: impl FnMut(usize, usize, f32, &Varyings),
 ) {
-    let p = v.map(|v| (snap(v.x), snap(v.y)));
-    let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
-    if area == 0 {
-        return;
-    }
-    // Walk a counter-clockwise order so "inside" is E ≥ 0 on every edge.
-    let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
-    let (p, v) = (order.map(|i| p[i]), order.map(|i| v[i]));
-    let area = area.abs();
-
-    // Pixel bounds of the triangle, clipped to `bounds` (centres at x + ½).
-    let min_x = p.iter().map(|q| q.0).min().unwrap();
-    let max_x = p.iter().map(|q| q.0).max().unwrap();
-    let min_y = p.iter().map(|q| q.1).min().unwrap();
-    let max_y = p.iter().map(|q| q.1).max().unwrap();
-    let to_pixel_lo = |c: i64| ((c - HALF) as f64 / ONE as f64).ceil() as i64;
-    let to_pixel_hi = |c: i64| ((c - HALF) as f64 / ONE as f64).floor() as i64;
-    let x0 = to_pixel_lo(min_x).max(bounds.x0 as i64);
-    let x1 = to_pixel_hi(max_x).min(bounds.x1 as i64 - 1);
-    let y0 = to_pixel_lo(min_y).max(bounds.y0 as i64);
-    let y1 = to_pixel_hi(max_y).min(bounds.y1 as i64 - 1);
-    if x0 > x1 || y0 > y1 {
-        return;
-    }
-
-    // Edge i runs from p[i] to p[i+1]; its function is ≥ 0 inside. The tie rule becomes
-    // a bias: E + bias > 0 with bias 1 on bottom-left edges (E ≥ 0) and 0 otherwise.
-    struct Edge {
-        step_x: i64,
-        step_y: i64,
-        row_start: i64,
-        bias: i64,
-    }
-    let start = (x0 * (1 << SUBPIXEL_BITS) + HALF, y0 * (1 << SUBPIXEL_BITS) + HALF);
-    let edges = [0, 1, 2].map(|i| {
-        let (a, b) = (p[i], p[(i + 1) % 3]);
-        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-        Edge {
-            step_x: -dy << SUBPIXEL_BITS,
-            step_y: dx << SUBPIXEL_BITS,
-            row_start: dx * (start.1 - a.1) - dy * (start.0 - a.0),
-            bias: is_bottom_left(dx, dy) as i64,
+    let Some(tri) = Triangle::new(v, count, flat, true, bounds) else { return };
+    let mut varyings = [0.0; MAX_VARYINGS];
+    tri.walk(None, |bx, by, mask| {
+        for bit in BitIter(mask) {
+            let (x, y) = (bx + bit % BLOCK, by + bit / BLOCK);
+            let (fx, fy) = tri.offsets(x, y);
+            tri.varyings_at(x, y, &mut varyings);
+            emit(x, y, tri.z.at(fx, fy), &varyings);
         }
     });
+}
 
-    // Per-vertex values for interpolation: varyings pre-divided by w, and 1/w.
-    let inv_area = 1.0 / area as f32;
-    // Bounded by the array length, so the interpolation loop needs no bounds checks.
-    let count = count.min(crate::pipeline::vertex::MAX_VARYINGS);
-    let mut frag = Fragment { x: 0, y: 0, z: 0.0, varyings: v[0].varyings, front_facing };
-    let mut row = [edges[0].row_start, edges[1].row_start, edges[2].row_start];
-    for y in y0..=y1 {
-        let mut e = row;
-        for x in x0..=x1 {
-            if e[0] + edges[0].bias > 0 && e[1] + edges[1].bias > 0 && e[2] + edges[2].bias > 0 {
-                // Edge i is opposite vertex (i + 2) % 3: its function weights that vertex.
-                let l = [e[1] as f32 * inv_area, e[2] as f32 * inv_area, e[0] as f32 * inv_area];
-                let b = [l[0] * v[0].inv_w, l[1] * v[1].inv_w, l[2] * v[2].inv_w];
-                let inv_sum = 1.0 / (b[0] + b[1] + b[2]);
-                for k in 0..count {
-                    frag.varyings[k] =
-                        (b[0] * v[0].varyings[k] + b[1] * v[1].varyings[k] + b[2] * v[2].varyings[k])
-                            * inv_sum;
-                }
-                if let Some((provoking, n)) = flat {
-                    frag.varyings[..n].copy_from_slice(&provoking[..n]);
-                }
-                frag.x = x as usize;
-                frag.y = y as usize;
-                frag.z = l[0] * v[0].z + l[1] * v[1].z + l[2] * v[2].z;
-                emit(&frag);
-            }
-            for i in 0..3 {
-                e[i] += edges[i].step_x;
-            }
+/// The set bits of a mask, lowest first.
+pub struct BitIter(pub u64);
+
+impl Iterator for BitIter {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        if self.0 == 0 {
+            return None;
         }
-        for i in 0..3 {
-            row[i] += edges[i].step_y;
-        }
+        let bit = self.0.trailing_zeros() as usize;
+        self.0 &= self.0 - 1;
+        Some(bit)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pipeline::vertex::MAX_VARYINGS;
 
     fn wv(x: f32, y: f32, c: f32) -> WindowVertex {
         let mut varyings = [0.0; MAX_VARYINGS];
@@ -144,9 +372,23 @@ mod tests {
         let mut hits = vec![0u32; size * size];
         let bounds = PixelRect { x0: 0, y0: 0, x1: size, y1: size };
         for t in tris {
-            rasterize([&t[0], &t[1], &t[2]], 1, None, true, bounds, |f| hits[f.y * size + f.x] += 1);
+            fragments([&t[0], &t[1], &t[2]], 1, None, bounds, |x, y, _, _| hits[y * size + x] += 1);
         }
         hits
+    }
+
+    /// The reference coverage: every pixel centre of the box tested on its own.
+    fn covers(t: &[WindowVertex; 3], x: usize, y: usize) -> bool {
+        let p = t.each_ref().map(|v| (snap(v.x), snap(v.y)));
+        let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
+        let p = if area > 0 { p } else { [p[0], p[2], p[1]] };
+        let c = (x as i64 * 256 + HALF, y as i64 * 256 + HALF);
+        (0..3).all(|i| {
+            let (a, b) = (p[i], p[(i + 1) % 3]);
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            let e = dx * (c.1 - a.1) - dy * (c.0 - a.0);
+            e + is_bottom_left(dx, dy) as i64 > 0
+        }) && area != 0
     }
 
     #[test]
@@ -167,15 +409,77 @@ mod tests {
     }
 
     #[test]
+    fn block_walk_covers_exactly_the_pixels_a_per_pixel_test_covers() {
+        // Triangles of every size and slant, some crossing block and window edges,
+        // against each pixel centre tested alone; in a rectangle that cuts blocks.
+        let mut seed = 12345u32;
+        let mut next = move |range: f32| {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1 << 24) as f32 * range - 4.0
+        };
+        let bounds = PixelRect { x0: 3, y0: 2, x1: 45, y1: 37 };
+        for n in 0..300 {
+            let range = if n % 3 == 0 { 8.0 } else { 56.0 };
+            let t = [
+                wv(next(range), next(range), 0.0),
+                wv(next(range), next(range), 0.0),
+                wv(next(range), next(range), 0.0),
+            ];
+            let mut got = vec![false; 64 * 64];
+            fragments([&t[0], &t[1], &t[2]], 0, None, bounds, |x, y, _, _| {
+                assert!(!got[y * 64 + x], "pixel ({x}, {y}) twice");
+                got[y * 64 + x] = true;
+            });
+            for y in 0..64 {
+                for x in 0..64 {
+                    let inside = (bounds.x0..bounds.x1).contains(&x) && (bounds.y0..bounds.y1).contains(&y);
+                    assert_eq!(got[y * 64 + x], inside && covers(&t, x, y), "triangle {n} pixel ({x}, {y})");
+                }
+            }
+        }
+    }
+
+    #[test]
     fn varyings_interpolate_and_degenerates_vanish() {
         let bounds = PixelRect { x0: 0, y0: 0, x1: 4, y1: 4 };
         let (a, b, c) = (wv(0.0, 0.0, 0.0), wv(4.0, 0.0, 1.0), wv(0.0, 4.0, 0.0));
         let mut seen = Vec::new();
-        rasterize([&a, &b, &c], 1, None, true, bounds, |f| seen.push((f.x, f.y, f.varyings[0])));
+        fragments([&a, &b, &c], 1, None, bounds, |x, y, _, v| seen.push((x, y, v[0])));
         let (_, _, v) = seen.iter().find(|s| s.0 == 1 && s.1 == 0).unwrap();
         assert!((v - 1.5 / 4.0).abs() < 1e-6);
         let mut none = 0;
-        rasterize([&a, &b, &wv(2.0, 0.0, 0.0)], 1, None, true, bounds, |_| none += 1);
+        fragments([&a, &b, &wv(2.0, 0.0, 0.0)], 1, None, bounds, |_, _, _, _| none += 1);
         assert_eq!(none, 0);
+    }
+
+    #[test]
+    fn perspective_correct_varyings_follow_equation_3_9() {
+        // w = 1 at a and c, w = 4 at b: halfway along a–b in the window the varying is
+        // (0/1 · ½ + 1/4 · ½) / (1 · ½ + ¼ · ½) = 0.2, not 0.5.
+        let bounds = PixelRect { x0: 0, y0: 0, x1: 64, y1: 64 };
+        let (a, mut b, c) = (wv(0.0, 0.0, 0.0), wv(64.0, 0.0, 1.0), wv(0.0, 64.0, 0.0));
+        b.inv_w = 0.25;
+        let mut at = None;
+        fragments([&a, &b, &c], 1, None, bounds, |x, y, _, v| {
+            if (x, y) == (31, 0) {
+                at = Some(v[0]);
+            }
+        });
+        // Pixel 31's centre is at x = 31.5, y = 0.5: λ_b = 31.5/64, λ_c = 0.5/64.
+        let (lb, lc) = (31.5f32 / 64.0, 0.5 / 64.0);
+        let la = 1.0 - lb - lc;
+        let expected = (lb * 0.25) / (la + lb * 0.25 + lc);
+        assert!((at.unwrap() - expected).abs() < 1e-6, "{at:?} vs {expected}");
+    }
+
+    #[test]
+    fn flat_varyings_come_from_the_provoking_vertex() {
+        let bounds = PixelRect { x0: 0, y0: 0, x1: 8, y1: 8 };
+        let (a, b, c) = (wv(0.0, 0.0, 0.0), wv(8.0, 0.0, 1.0), wv(0.0, 8.0, 0.5));
+        let mut provoking = [0.0; MAX_VARYINGS];
+        provoking[0] = 0.75;
+        let mut values = Vec::new();
+        fragments([&a, &b, &c], 1, Some((&provoking, 1)), bounds, |_, _, _, v| values.push(v[0]));
+        assert!(!values.is_empty() && values.iter().all(|&v| v == 0.75));
     }
 }

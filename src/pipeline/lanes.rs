@@ -1,0 +1,291 @@
+//! Lanes: the fragment core's unit of work, eight fragments side by side.
+//!
+//! A *span* is a 4×2 rectangle of pixels — two 2×2 quads — held as structure of arrays:
+//! one `[T; 8]` per quantity, lane `l` at pixel (x + l % 4, y + l / 4). Rows of a span
+//! are contiguous in the framebuffer, so a span loads and stores as two runs of four.
+//! The two quads are lanes {0, 1, 4, 5} and {2, 3, 6, 7}: a quad's horizontal neighbour
+//! is the next lane and its vertical neighbour four lanes on, which is what texture
+//! level-of-detail and derivatives read.
+//!
+//! The helpers here are plain loops over fixed-size arrays that LLVM turns into SIMD
+//! on stable Rust with the baseline SSE2 (and wider where the target allows). They
+//! avoid what blocks vectorisation: `f32::clamp` (its NaN rules) becomes two
+//! compare-selects, and saturating `as` casts become unchecked conversions of values
+//! already clamped into range. Each has the same result as the scalar form it replaces
+//! (`fragment::to_unorm8`, `DepthRows::quantize`), tested below value for value, so a
+//! fragment shaded in lanes and one shaded alone are the same fragment.
+
+/// Fragments per span.
+pub const LANES: usize = 8;
+
+/// Lane l's column offset within its span.
+pub const LANE_DX: [f32; LANES] = [0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0];
+/// Lane l's row offset within its span.
+pub const LANE_DY: [f32; LANES] = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
+
+pub type F32s = [f32; LANES];
+pub type U32s = [u32; LANES];
+
+/// `c` clamped to [0, 1], NaN to 0 — as `c.clamp(0.0, 1.0)` for every non-NaN value,
+/// with two compare-selects that become `maxps`/`minps`.
+#[inline(always)]
+pub fn clamp01(c: f32) -> f32 {
+    let c = if c > 0.0 { c } else { 0.0 };
+    if c < 1.0 { c } else { 1.0 }
+}
+
+/// GL 2.1 §2.14.9 on each lane: clamp, scale to 255, round to nearest (`+ 0.5`,
+/// truncate). Equal to `fragment::to_unorm8` lane by lane.
+#[inline(always)]
+pub fn unorm8(c: &F32s) -> U32s {
+    let mut out = [0u32; LANES];
+    for l in 0..LANES {
+        let v = clamp01(c[l]) * 255.0 + 0.5;
+        // SAFETY: v is in [0.5, 255.5], so the truncation is in range of i32.
+        out[l] = unsafe { v.to_int_unchecked::<i32>() } as u32;
+    }
+    out
+}
+
+/// Window depth → fixed point of largest value `max` ≤ 2^24 − 1 on each lane, round to
+/// nearest in f64: equal to `DepthRows::quantize` lane by lane.
+#[inline(always)]
+pub fn quantize_depth(z: &F32s, max: u32) -> U32s {
+    debug_assert!(max <= 0xFF_FFFF);
+    let scale = max as f64;
+    let mut out = [0u32; LANES];
+    for l in 0..LANES {
+        let v = clamp01(z[l]) as f64 * scale + 0.5;
+        // SAFETY: v is in [0.5, 2^24 − 0.5], in range of i32.
+        out[l] = unsafe { v.to_int_unchecked::<i32>() } as u32;
+    }
+    out
+}
+
+/// Packs 8-bit channels into pixel words, red in the low byte (the bytes R, G, B, A in
+/// memory, read as a little-endian u32).
+#[inline(always)]
+pub fn pack(r: &U32s, g: &U32s, b: &U32s, a: &U32s) -> U32s {
+    let mut out = [0u32; LANES];
+    for l in 0..LANES {
+        out[l] = r[l] | g[l] << 8 | b[l] << 16 | a[l] << 24;
+    }
+    out
+}
+
+/// `x / 255` rounded to nearest, exact for 0 ≤ x ≤ 255² (no ties exist: 255 is odd).
+#[inline(always)]
+fn div255(x: u16) -> u16 {
+    let x = x + 128;
+    (x + (x >> 8)) >> 8
+}
+
+/// Blending with `GL_SRC_ALPHA`, `GL_ONE_MINUS_SRC_ALPHA` and `GL_FUNC_ADD` on every
+/// channel (GL 2.1 §4.1.8) of packed pixels, in exact integer arithmetic:
+/// round((s·a + d·(255 − a)) / 255). The general path's float blend rounds to the same
+/// value — its exact result is never within 1/510 of a tie — as a test below checks.
+#[inline(always)]
+pub fn blend_src_alpha(src: &U32s, dst: &U32s) -> U32s {
+    let mut out = [0u32; LANES];
+    let mut channels = [[0u16; LANES]; 4];
+    for (c, channel) in channels.iter_mut().enumerate() {
+        for l in 0..LANES {
+            let shift = 8 * c as u32;
+            let s = (src[l] >> shift & 0xFF) as u16;
+            let d = (dst[l] >> shift & 0xFF) as u16;
+            let a = (src[l] >> 24) as u16;
+            channel[l] = div255(s * a + d * (255 - a));
+        }
+    }
+    for l in 0..LANES {
+        out[l] = channels[0][l] as u32
+            | (channels[1][l] as u32) << 8
+            | (channels[2][l] as u32) << 16
+            | (channels[3][l] as u32) << 24;
+    }
+    out
+}
+
+/// Lane-wise select: `a` where `pass` is all ones, `b` where it is zero.
+#[inline(always)]
+pub fn select(pass: &U32s, a: &U32s, b: &U32s) -> U32s {
+    let mut out = [0u32; LANES];
+    for l in 0..LANES {
+        out[l] = (a[l] & pass[l]) | (b[l] & !pass[l]);
+    }
+    out
+}
+
+/// A span's 8-bit lane mask as all-ones / zero words.
+#[inline(always)]
+pub fn mask_words(mask: u8) -> U32s {
+    let mut out = [0u32; LANES];
+    for (l, o) in out.iter_mut().enumerate() {
+        *o = 0u32.wrapping_sub((mask >> l) as u32 & 1);
+    }
+    out
+}
+
+/// Where a span's lanes live in a row-major buffer of `width`-element rows: the first
+/// element of its lower and upper row, and whether all eight are inside `len`
+/// elements (else only its covered lanes may be touched).
+#[derive(Debug, Clone, Copy)]
+pub struct SpanAt {
+    pub lower: usize,
+    pub upper: usize,
+    pub whole: bool,
+}
+
+impl SpanAt {
+    #[inline(always)]
+    pub fn new(lower: usize, x: usize, width: usize, len: usize) -> Self {
+        let upper = lower + width;
+        SpanAt { lower, upper, whole: x + 4 <= width && upper + 4 <= len }
+    }
+
+    #[inline(always)]
+    fn index(&self, l: usize) -> usize {
+        if l < 4 { self.lower + l } else { self.upper + l - 4 }
+    }
+
+    /// The span's eight elements as words (`fill` where a lane is uncovered and the
+    /// span is not whole).
+    #[inline(always)]
+    pub fn load<T: Copy>(&self, buf: &[T], covered: u8, fill: u32, word: impl Fn(T) -> u32) -> U32s {
+        let mut out = [fill; LANES];
+        if self.whole {
+            let (lo, hi) = (&buf[self.lower..self.lower + 4], &buf[self.upper..self.upper + 4]);
+            for l in 0..4 {
+                out[l] = word(lo[l]);
+                out[l + 4] = word(hi[l]);
+            }
+        } else {
+            for (l, o) in out.iter_mut().enumerate() {
+                if covered >> l & 1 != 0 {
+                    *o = word(buf[self.index(l)]);
+                }
+            }
+        }
+        out
+    }
+
+    /// Stores the span's words (only its covered lanes when it is not whole; a whole
+    /// span's uncovered lanes must hold what was loaded).
+    #[inline(always)]
+    pub fn store<T: Copy>(&self, buf: &mut [T], covered: u8, values: &U32s, item: impl Fn(u32) -> T) {
+        if self.whole {
+            let (lo, hi) = buf.split_at_mut(self.upper);
+            let lo = &mut lo[self.lower..self.lower + 4];
+            let hi = &mut hi[..4];
+            for l in 0..4 {
+                lo[l] = item(values[l]);
+                hi[l] = item(values[l + 4]);
+            }
+        } else {
+            for (l, &v) in values.iter().enumerate() {
+                if covered >> l & 1 != 0 {
+                    buf[self.index(l)] = item(v);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::fragment::to_unorm8;
+    use crate::pipeline::fragment_ops::Blend;
+    use crate::state::fragment::{BlendEquation, BlendFactor};
+
+    #[test]
+    fn unorm8_equals_the_scalar_conversion() {
+        let specials = [f32::NAN, -0.0, f32::INFINITY, f32::NEG_INFINITY, 1.0, 0.0, 0.5, 1.0 / 510.0];
+        let mut values: Vec<f32> = (-2000..=300_000).map(|i| i as f32 / 255_000.0).collect();
+        values.extend(specials);
+        for chunk in values.chunks(LANES) {
+            let mut c = [0.0; LANES];
+            c[..chunk.len()].copy_from_slice(chunk);
+            let got = unorm8(&c);
+            for l in 0..chunk.len() {
+                assert_eq!(got[l], to_unorm8(c[l]) as u32, "c = {}", c[l]);
+            }
+        }
+    }
+
+    #[test]
+    fn depth_quantization_equals_the_scalar_one() {
+        for bits in [16u32, 24] {
+            let max = (1u32 << bits) - 1;
+            let rows = crate::pipeline::framebuffer::DepthRows { max, values: &mut [] };
+            let mut seed = 7u32;
+            for i in 0..200_000 {
+                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                let z = match i % 4 {
+                    0 => (seed >> 8) as f32 / (1 << 24) as f32,
+                    1 => i as f32 / max as f32,
+                    2 => (i as f32 + 0.5) / max as f32,
+                    _ => (seed as f32 / u32::MAX as f32) * 1.2 - 0.1,
+                };
+                let got = quantize_depth(&[z; LANES], max);
+                assert_eq!(got[0], rows.quantize(z as f64), "z = {z}, {bits} bits");
+            }
+            let nan = quantize_depth(&[f32::NAN; LANES], max);
+            assert_eq!(nan[0], rows.quantize(f32::NAN as f64));
+        }
+    }
+
+    #[test]
+    fn integer_source_alpha_blending_equals_the_float_blend_everywhere() {
+        let float = Blend {
+            src_rgb: BlendFactor::SrcAlpha,
+            dst_rgb: BlendFactor::OneMinusSrcAlpha,
+            src_alpha: BlendFactor::SrcAlpha,
+            dst_alpha: BlendFactor::OneMinusSrcAlpha,
+            equation_rgb: BlendEquation::Add,
+            equation_alpha: BlendEquation::Add,
+            constant: [0.0; 4],
+        };
+        // Every source channel, destination channel and source alpha.
+        for a in 0..=255u32 {
+            for s in 0..=255u32 {
+                let src: U32s = [s | (s ^ 0x55) << 8 | (255 - s) << 16 | a << 24; LANES];
+                let dst: U32s = std::array::from_fn(|l| (l as u32 * 32 + s) & 0xFF)
+                    .map(|d| d | (d ^ 0xA5) << 8 | (255 - d) << 16 | ((d * 7) & 0xFF) << 24);
+                let got = blend_src_alpha(&src, &dst);
+                for l in 0..LANES {
+                    let want = float.apply(src[l].to_le_bytes(), dst[l].to_le_bytes());
+                    assert_eq!(got[l].to_le_bytes(), want, "src {:08x} dst {:08x}", src[l], dst[l]);
+                }
+            }
+        }
+        // And every destination value for a few sources.
+        for d in 0..=255u32 {
+            for a in [0u32, 1, 127, 128, 254, 255] {
+                let src = [77 | 200 << 8 | 3 << 16 | a << 24; LANES];
+                let dst = [d | d << 8 | d << 16 | d << 24; LANES];
+                let got = blend_src_alpha(&src, &dst);
+                assert_eq!(got[0].to_le_bytes(), float.apply(src[0].to_le_bytes(), dst[0].to_le_bytes()));
+            }
+        }
+    }
+
+    #[test]
+    fn spans_load_and_store_only_covered_lanes_at_the_edges() {
+        // A 6 × 3 buffer: a span at x = 4 overhangs the right edge, one at row 2 the top.
+        let mut buf: Vec<u32> = (0..18).collect();
+        let at = SpanAt::new(4, 4, 6, buf.len());
+        assert!(!at.whole);
+        let covered = 0b0011_0011;
+        let loaded = at.load(&buf, covered, 99, |v| v);
+        assert_eq!(loaded, [4, 5, 99, 99, 10, 11, 99, 99]);
+        at.store(&mut buf, covered, &[1, 2, 3, 4, 5, 6, 7, 8], |v| v);
+        assert_eq!(&buf[4..12], &[1, 2, 6, 7, 8, 9, 5, 6]);
+        let top = SpanAt::new(12, 0, 6, buf.len());
+        assert!(!top.whole);
+        let inside = SpanAt::new(0, 0, 6, buf.len());
+        assert!(inside.whole);
+        assert_eq!(inside.load(&buf, 0, 0, |v| v), [0, 1, 2, 3, 6, 7, 8, 9]);
+        assert_eq!(mask_words(0b1000_0001), [u32::MAX, 0, 0, 0, 0, 0, 0, u32::MAX]);
+    }
+}
