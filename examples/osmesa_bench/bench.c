@@ -1,0 +1,376 @@
+/*
+ * bench.c: one benchmark program for any OSMesa implementation (minigl or Mesa's
+ * llvmpipe), driven by `cargo run --release --example osmesa_bench`, which builds it
+ * twice from this same source and the same headers, linked once to libminigl and once
+ * to Mesa's libOSMesa.
+ *
+ *     bench WORKLOAD WIDTH HEIGHT SECONDS OUTFILE
+ *         WORKLOAD is fill, blend, clear, lit or small. Renders one warm-up frame, then
+ *         frames until SECONDS have passed, each ending in glFinish; prints
+ *             rate 123.4 Mpix/s frames 57 seconds 1.003 rss_kb 34000
+ *             renderer <GL_RENDERER>
+ *         and writes the last frame's RGBA bytes (WIDTH*HEIGHT*4, bottom row first, as
+ *         the OSMesa buffer holds them) to OUTFILE.
+ *     bench memset SECONDS
+ *         memsets a 64 MiB buffer repeatedly and prints `rate 12.3 GB/s ...`: the
+ *         machine's single-thread write bandwidth, the bound for a clear.
+ *
+ * Only GL 1.x immediate mode is used (minigl has no vertex arrays yet). Geometry is
+ * generated before the clock starts, so the timed loop is GL calls only. The images do
+ * not depend on the frame count, so both libraries' last frames can be compared.
+ */
+
+#define _POSIX_C_SOURCE 200809L
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define PI 3.14159265358979323846
+
+/* The full-screen quads of fill and blend, each nearer than the last. */
+#define FILL_QUADS 8
+/* lit: a torus of TORUS_RINGS x TORUS_SIDES quads, two triangles each (20 000). */
+#define TORUS_RINGS 100
+#define TORUS_SIDES 100
+#define LIT_TRIANGLES (2 * TORUS_RINGS * TORUS_SIDES)
+/* small: right triangles with SMALL_CELL-pixel legs (12.5 pixels), two per cell. */
+#define SMALL_TRIANGLES 100000
+#define SMALL_CELL 5
+
+#define MEMSET_BYTES (64u << 20)
+
+static double now_seconds(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+/* Peak resident set size of this process, from the kernel's VmHWM; -1 if unknown. */
+static long peak_rss_kb(void)
+{
+    FILE *status = fopen("/proc/self/status", "r");
+    char line[256];
+    long kb = -1;
+    if (!status)
+        return -1;
+    while (fgets(line, sizeof line, status)) {
+        if (strncmp(line, "VmHWM:", 6) == 0) {
+            kb = strtol(line + 6, NULL, 10);
+            break;
+        }
+    }
+    fclose(status);
+    return kb;
+}
+
+static void die(const char *message)
+{
+    fprintf(stderr, "bench: %s\n", message);
+    exit(1);
+}
+
+/* ---- workloads ----------------------------------------------------------------------- */
+
+/* Vertex data made before timing: positions (and normals or colours) per vertex. */
+static GLfloat *lit_positions, *lit_normals;
+static GLfloat *small_positions;
+static GLubyte *small_colors;
+
+/* fill and blend: identity matrices, so quad i lies at NDC depth 0.8 - 0.2 i. */
+static void setup_fill(int blend)
+{
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glShadeModel(GL_SMOOTH);
+    glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+    if (blend) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    }
+}
+
+static void draw_fill(void)
+{
+    /* Four corner colours, rotated per quad so every quad differs; alphas near 0.5. */
+    static const GLfloat palette[4][4] = {
+        {0.9f, 0.2f, 0.1f, 0.40f},
+        {0.1f, 0.8f, 0.3f, 0.50f},
+        {0.2f, 0.3f, 0.9f, 0.60f},
+        {0.9f, 0.9f, 0.2f, 0.50f},
+    };
+    static const GLfloat corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    int quad, corner;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (quad = 0; quad < FILL_QUADS; quad++) {
+        GLfloat depth = 0.8f - 0.2f * (GLfloat)quad;
+        for (corner = 0; corner < 4; corner++) {
+            glColor4fv(palette[(quad + corner) % 4]);
+            glVertex3f(corners[corner][0], corners[corner][1], depth);
+        }
+    }
+    glEnd();
+    glFinish();
+}
+
+static void draw_clear(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFinish();
+}
+
+static void setup_clear(void)
+{
+    glClearColor(0.2f, 0.3f, 0.4f, 1.0f);
+}
+
+/* lit: a tilted torus seen through glFrustum, lit by one directional light. */
+static void setup_lit(int width, int height)
+{
+    static const GLfloat light_direction[4] = {1.0f, 1.0f, 2.0f, 0.0f};
+    static const GLfloat diffuse[4] = {0.8f, 0.6f, 0.3f, 1.0f};
+    static const GLfloat specular[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    const double aspect = (double)width / (double)height;
+    const double major = 1.0, minor = 0.4;
+    int ring, side, corner, v = 0;
+
+    lit_positions = malloc(sizeof(GLfloat) * 9 * LIT_TRIANGLES);
+    lit_normals = malloc(sizeof(GLfloat) * 9 * LIT_TRIANGLES);
+    if (!lit_positions || !lit_normals)
+        die("out of memory");
+    for (ring = 0; ring < TORUS_RINGS; ring++) {
+        for (side = 0; side < TORUS_SIDES; side++) {
+            /* The quad's corners as (ring, side) offsets, split into two triangles. */
+            static const int offsets[6][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
+            for (corner = 0; corner < 6; corner++, v++) {
+                double u = 2.0 * PI * (ring + offsets[corner][0]) / TORUS_RINGS;
+                double w = 2.0 * PI * (side + offsets[corner][1]) / TORUS_SIDES;
+                double nx = cos(u) * cos(w), ny = sin(u) * cos(w), nz = sin(w);
+                lit_normals[3 * v + 0] = (GLfloat)nx;
+                lit_normals[3 * v + 1] = (GLfloat)ny;
+                lit_normals[3 * v + 2] = (GLfloat)nz;
+                lit_positions[3 * v + 0] = (GLfloat)(major * cos(u) + minor * nx);
+                lit_positions[3 * v + 1] = (GLfloat)(major * sin(u) + minor * ny);
+                lit_positions[3 * v + 2] = (GLfloat)(minor * nz);
+            }
+        }
+    }
+
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-0.5 * aspect, 0.5 * aspect, -0.5, 0.5, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    /* The light is given in eye space, before the model transform. */
+    glLightfv(GL_LIGHT0, GL_POSITION, light_direction);
+    glTranslatef(0.0f, 0.0f, -3.2f);
+    glRotatef(-60.0f, 1.0f, 0.0f, 0.0f);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 32.0f);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glShadeModel(GL_SMOOTH);
+    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+}
+
+static void draw_lit(void)
+{
+    int v;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    for (v = 0; v < 3 * LIT_TRIANGLES; v++) {
+        glNormal3f(lit_normals[3 * v], lit_normals[3 * v + 1], lit_normals[3 * v + 2]);
+        glVertex3f(lit_positions[3 * v], lit_positions[3 * v + 1], lit_positions[3 * v + 2]);
+    }
+    glEnd();
+    glFinish();
+}
+
+/* small: a grid of SMALL_CELL-pixel cells from the bottom left, two triangles per cell,
+ * each in its own colour; rows wrap to the bottom (overdraw) on a short window. */
+static void setup_small(int width, int height)
+{
+    const int columns = width / SMALL_CELL > 0 ? width / SMALL_CELL : 1;
+    const int rows = height / SMALL_CELL > 0 ? height / SMALL_CELL : 1;
+    int cell;
+
+    small_positions = malloc(sizeof(GLfloat) * 6 * SMALL_TRIANGLES);
+    small_colors = malloc(3 * SMALL_TRIANGLES);
+    if (!small_positions || !small_colors)
+        die("out of memory");
+    for (cell = 0; cell < SMALL_TRIANGLES / 2; cell++) {
+        GLfloat x = (GLfloat)(SMALL_CELL * (cell % columns));
+        GLfloat y = (GLfloat)(SMALL_CELL * ((cell / columns) % rows));
+        GLfloat s = (GLfloat)SMALL_CELL;
+        /* Lower-right and upper-left halves of the cell, both counter-clockwise. */
+        GLfloat triangles[12] = {x, y, x + s, y, x + s, y + s, x, y, x + s, y + s, x, y + s};
+        int t;
+        memcpy(small_positions + 12 * cell, triangles, sizeof triangles);
+        for (t = 2 * cell; t < 2 * cell + 2; t++) {
+            /* A multiplicative hash, so neighbours differ without a visible period. */
+            unsigned long hash = ((unsigned long)t * 2654435761ul) & 0xfffffffful;
+            small_colors[3 * t + 0] = (GLubyte)(hash >> 24);
+            small_colors[3 * t + 1] = (GLubyte)(hash >> 16);
+            small_colors[3 * t + 2] = (GLubyte)(hash >> 8);
+        }
+    }
+
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, (double)width, 0.0, (double)height, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+}
+
+static void draw_small(void)
+{
+    int t;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    for (t = 0; t < SMALL_TRIANGLES; t++) {
+        const GLfloat *p = small_positions + 6 * t;
+        glColor3ubv(small_colors + 3 * t);
+        glVertex2f(p[0], p[1]);
+        glVertex2f(p[2], p[3]);
+        glVertex2f(p[4], p[5]);
+    }
+    glEnd();
+    glFinish();
+}
+
+/* ---- modes --------------------------------------------------------------------------- */
+
+static int run_memset(double seconds)
+{
+    unsigned char *buffer = malloc(MEMSET_BYTES);
+    volatile unsigned char sink = 0;
+    double start, elapsed;
+    long passes = 0;
+    if (!buffer)
+        die("out of memory");
+    memset(buffer, 1, MEMSET_BYTES); /* fault the pages in before timing */
+    start = now_seconds();
+    do {
+        memset(buffer, (int)(passes & 0xff), MEMSET_BYTES);
+        /* Read the buffer back so the stores cannot be optimised away. */
+        sink = (unsigned char)(sink + buffer[(size_t)passes * 4099 % MEMSET_BYTES]);
+        passes++;
+        elapsed = now_seconds() - start;
+    } while (elapsed < seconds);
+    printf("rate %.3f GB/s frames %ld seconds %.3f rss_kb %ld\n",
+           (double)passes * MEMSET_BYTES / elapsed * 1e-9, passes, elapsed, peak_rss_kb());
+    free(buffer);
+    return 0;
+}
+
+static void write_image(const char *path, const void *pixels, size_t bytes)
+{
+    FILE *file = fopen(path, "wb");
+    if (!file || fwrite(pixels, 1, bytes, file) != bytes || fclose(file) != 0)
+        die("cannot write the output image");
+}
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: bench fill|blend|clear|lit|small WIDTH HEIGHT SECONDS OUTFILE\n"
+                    "       bench memset SECONDS\n");
+    return 2;
+}
+
+int main(int argc, char **argv)
+{
+    const char *workload, *outfile;
+    int width, height, frames = 0;
+    double seconds, start, elapsed, work_per_frame;
+    const char *unit;
+    void (*draw)(void);
+    OSMesaContext context;
+    void *buffer;
+    GLenum error;
+    const GLubyte *renderer;
+
+    if (argc == 3 && strcmp(argv[1], "memset") == 0)
+        return run_memset(atof(argv[2]));
+    if (argc != 6)
+        return usage();
+    workload = argv[1];
+    width = atoi(argv[2]);
+    height = atoi(argv[3]);
+    seconds = atof(argv[4]);
+    outfile = argv[5];
+    if (width <= 0 || height <= 0 || seconds < 0)
+        return usage();
+
+    context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!context)
+        die("OSMesaCreateContextExt failed");
+    buffer = malloc((size_t)width * (size_t)height * 4);
+    if (!buffer)
+        die("out of memory");
+    if (!OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, width, height))
+        die("OSMesaMakeCurrent failed");
+    glViewport(0, 0, width, height);
+
+    if (strcmp(workload, "fill") == 0 || strcmp(workload, "blend") == 0) {
+        setup_fill(strcmp(workload, "blend") == 0);
+        draw = draw_fill;
+        work_per_frame = (double)FILL_QUADS * width * height;
+        unit = "Mpix/s";
+    } else if (strcmp(workload, "clear") == 0) {
+        setup_clear();
+        draw = draw_clear;
+        work_per_frame = (double)width * height;
+        unit = "Mpix/s";
+    } else if (strcmp(workload, "lit") == 0) {
+        setup_lit(width, height);
+        draw = draw_lit;
+        work_per_frame = LIT_TRIANGLES;
+        unit = "Mtri/s";
+    } else if (strcmp(workload, "small") == 0) {
+        setup_small(width, height);
+        draw = draw_small;
+        work_per_frame = SMALL_TRIANGLES;
+        unit = "Mtri/s";
+    } else {
+        return usage();
+    }
+
+    draw(); /* warm-up: first-use allocations, shader compilation, thread start-up */
+    start = now_seconds();
+    do {
+        draw();
+        frames++;
+        elapsed = now_seconds() - start;
+    } while (elapsed < seconds);
+
+    error = glGetError();
+    if (error != GL_NO_ERROR) {
+        fprintf(stderr, "bench: GL error 0x%04x\n", (unsigned)error);
+        return 1;
+    }
+    renderer = glGetString(GL_RENDERER);
+    write_image(outfile, buffer, (size_t)width * (size_t)height * 4);
+    printf("rate %.3f %s frames %d seconds %.3f rss_kb %ld\n", work_per_frame * frames / elapsed * 1e-6,
+           unit, frames, elapsed, peak_rss_kb());
+    printf("renderer %s\n", renderer ? (const char *)renderer : "unknown");
+
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(context);
+    free(buffer);
+    free(lit_positions);
+    free(lit_normals);
+    free(small_positions);
+    free(small_colors);
+    return 0;
+}
