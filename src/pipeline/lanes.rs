@@ -1,11 +1,12 @@
-//! Lanes: the fragment core's unit of work, eight fragments side by side.
+//! Lanes: the fragment core's unit of work, sixteen fragments side by side.
 //!
-//! A *span* is a 4×2 rectangle of pixels — two 2×2 quads — held as structure of arrays:
-//! one `[T; 8]` per quantity, lane `l` at pixel (x + l % 4, y + l / 4). Rows of a span
-//! are contiguous in the framebuffer, so a span loads and stores as two runs of four.
-//! The two quads are lanes {0, 1, 4, 5} and {2, 3, 6, 7}: a quad's horizontal neighbour
-//! is the next lane and its vertical neighbour four lanes on, which is what texture
-//! level-of-detail and derivatives read.
+//! A *span* is an 8×2 rectangle of pixels — a row of four 2×2 quads — held as
+//! structure of arrays: one `[T; 16]` per quantity, lane `l` at pixel
+//! (x + l % 8, y + l / 8). Each row of a span is eight contiguous pixels of the
+//! framebuffer, so a span loads and stores as two runs of eight (one 256-bit access
+//! each with AVX2). Quad q is lanes {2q, 2q + 1, 8 + 2q, 9 + 2q}: a quad's horizontal
+//! neighbour is the next lane and its vertical neighbour eight lanes on, which is what
+//! texture level-of-detail and derivatives read.
 //!
 //! The helpers here are plain loops over fixed-size arrays that LLVM turns into SIMD
 //! on stable Rust with the baseline SSE2 (and wider where the target allows). They
@@ -16,12 +17,9 @@
 //! fragment shaded in lanes and one shaded alone are the same fragment.
 
 /// Fragments per span.
-pub const LANES: usize = 8;
-
-/// Lane l's column offset within its span.
-pub const LANE_DX: [f32; LANES] = [0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0];
-/// Lane l's row offset within its span.
-pub const LANE_DY: [f32; LANES] = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
+pub const LANES: usize = 16;
+/// Pixels per span row.
+pub const SPAN_WIDTH: usize = 8;
 
 pub type F32s = [f32; LANES];
 pub type U32s = [u32; LANES];
@@ -62,13 +60,18 @@ pub fn quantize_depth(z: &F32s, max: u32) -> U32s {
     out
 }
 
-/// Packs 8-bit channels into pixel words, red in the low byte (the bytes R, G, B, A in
-/// memory, read as a little-endian u32).
+/// Where channel c (R, G, B, A) sits in a pixel word: the bytes R, G, B, A in memory
+/// read as one native-endian u32.
+pub const CHANNEL_SHIFT: [u32; 4] =
+    if cfg!(target_endian = "little") { [0, 8, 16, 24] } else { [24, 16, 8, 0] };
+
+/// Packs 8-bit channels into pixel words ([`CHANNEL_SHIFT`]).
 #[inline(always)]
 pub fn pack(r: &U32s, g: &U32s, b: &U32s, a: &U32s) -> U32s {
+    let [sr, sg, sb, sa] = CHANNEL_SHIFT;
     let mut out = [0u32; LANES];
     for l in 0..LANES {
-        out[l] = r[l] | g[l] << 8 | b[l] << 16 | a[l] << 24;
+        out[l] = r[l] << sr | g[l] << sg | b[l] << sb | a[l] << sa;
     }
     out
 }
@@ -88,20 +91,18 @@ fn div255(x: u16) -> u16 {
 pub fn blend_src_alpha(src: &U32s, dst: &U32s) -> U32s {
     let mut out = [0u32; LANES];
     let mut channels = [[0u16; LANES]; 4];
-    for (c, channel) in channels.iter_mut().enumerate() {
+    for (channel, shift) in channels.iter_mut().zip(CHANNEL_SHIFT) {
         for l in 0..LANES {
-            let shift = 8 * c as u32;
             let s = (src[l] >> shift & 0xFF) as u16;
             let d = (dst[l] >> shift & 0xFF) as u16;
-            let a = (src[l] >> 24) as u16;
+            let a = (src[l] >> CHANNEL_SHIFT[3] & 0xFF) as u16;
             channel[l] = div255(s * a + d * (255 - a));
         }
     }
-    for l in 0..LANES {
-        out[l] = channels[0][l] as u32
-            | (channels[1][l] as u32) << 8
-            | (channels[2][l] as u32) << 16
-            | (channels[3][l] as u32) << 24;
+    for (c, channel) in channels.iter().enumerate() {
+        for l in 0..LANES {
+            out[l] |= (channel[l] as u32) << CHANNEL_SHIFT[c];
+        }
     }
     out
 }
@@ -116,79 +117,23 @@ pub fn select(pass: &U32s, a: &U32s, b: &U32s) -> U32s {
     out
 }
 
-/// A span's 8-bit lane mask as all-ones / zero words.
+/// A span's lane mask (bit l for lane l) as all-ones / zero words.
 #[inline(always)]
-pub fn mask_words(mask: u8) -> U32s {
+pub fn mask_words(mask: u16) -> U32s {
+    const BITS: [u32; LANES] = {
+        let mut bits = [0; LANES];
+        let mut l = 0;
+        while l < LANES {
+            bits[l] = 1 << l;
+            l += 1;
+        }
+        bits
+    };
     let mut out = [0u32; LANES];
-    for (l, o) in out.iter_mut().enumerate() {
-        *o = 0u32.wrapping_sub((mask >> l) as u32 & 1);
+    for l in 0..LANES {
+        out[l] = 0u32.wrapping_sub((mask as u32 & BITS[l] != 0) as u32);
     }
     out
-}
-
-/// Where a span's lanes live in a row-major buffer of `width`-element rows: the first
-/// element of its lower and upper row, and whether all eight are inside `len`
-/// elements (else only its covered lanes may be touched).
-#[derive(Debug, Clone, Copy)]
-pub struct SpanAt {
-    pub lower: usize,
-    pub upper: usize,
-    pub whole: bool,
-}
-
-impl SpanAt {
-    #[inline(always)]
-    pub fn new(lower: usize, x: usize, width: usize, len: usize) -> Self {
-        let upper = lower + width;
-        SpanAt { lower, upper, whole: x + 4 <= width && upper + 4 <= len }
-    }
-
-    #[inline(always)]
-    fn index(&self, l: usize) -> usize {
-        if l < 4 { self.lower + l } else { self.upper + l - 4 }
-    }
-
-    /// The span's eight elements as words (`fill` where a lane is uncovered and the
-    /// span is not whole).
-    #[inline(always)]
-    pub fn load<T: Copy>(&self, buf: &[T], covered: u8, fill: u32, word: impl Fn(T) -> u32) -> U32s {
-        let mut out = [fill; LANES];
-        if self.whole {
-            let (lo, hi) = (&buf[self.lower..self.lower + 4], &buf[self.upper..self.upper + 4]);
-            for l in 0..4 {
-                out[l] = word(lo[l]);
-                out[l + 4] = word(hi[l]);
-            }
-        } else {
-            for (l, o) in out.iter_mut().enumerate() {
-                if covered >> l & 1 != 0 {
-                    *o = word(buf[self.index(l)]);
-                }
-            }
-        }
-        out
-    }
-
-    /// Stores the span's words (only its covered lanes when it is not whole; a whole
-    /// span's uncovered lanes must hold what was loaded).
-    #[inline(always)]
-    pub fn store<T: Copy>(&self, buf: &mut [T], covered: u8, values: &U32s, item: impl Fn(u32) -> T) {
-        if self.whole {
-            let (lo, hi) = buf.split_at_mut(self.upper);
-            let lo = &mut lo[self.lower..self.lower + 4];
-            let hi = &mut hi[..4];
-            for l in 0..4 {
-                lo[l] = item(values[l]);
-                hi[l] = item(values[l + 4]);
-            }
-        } else {
-            for (l, &v) in values.iter().enumerate() {
-                if covered >> l & 1 != 0 {
-                    buf[self.index(l)] = item(v);
-                }
-            }
-        }
-    }
 }
 
 #[cfg(test)]
@@ -254,8 +199,8 @@ mod tests {
                     .map(|d| d | (d ^ 0xA5) << 8 | (255 - d) << 16 | ((d * 7) & 0xFF) << 24);
                 let got = blend_src_alpha(&src, &dst);
                 for l in 0..LANES {
-                    let want = float.apply(src[l].to_le_bytes(), dst[l].to_le_bytes());
-                    assert_eq!(got[l].to_le_bytes(), want, "src {:08x} dst {:08x}", src[l], dst[l]);
+                    let want = float.apply(src[l].to_ne_bytes(), dst[l].to_ne_bytes());
+                    assert_eq!(got[l].to_ne_bytes(), want, "src {:08x} dst {:08x}", src[l], dst[l]);
                 }
             }
         }
@@ -265,27 +210,14 @@ mod tests {
                 let src = [77 | 200 << 8 | 3 << 16 | a << 24; LANES];
                 let dst = [d | d << 8 | d << 16 | d << 24; LANES];
                 let got = blend_src_alpha(&src, &dst);
-                assert_eq!(got[0].to_le_bytes(), float.apply(src[0].to_le_bytes(), dst[0].to_le_bytes()));
+                assert_eq!(got[0].to_ne_bytes(), float.apply(src[0].to_ne_bytes(), dst[0].to_ne_bytes()));
             }
         }
     }
 
     #[test]
-    fn spans_load_and_store_only_covered_lanes_at_the_edges() {
-        // A 6 × 3 buffer: a span at x = 4 overhangs the right edge, one at row 2 the top.
-        let mut buf: Vec<u32> = (0..18).collect();
-        let at = SpanAt::new(4, 4, 6, buf.len());
-        assert!(!at.whole);
-        let covered = 0b0011_0011;
-        let loaded = at.load(&buf, covered, 99, |v| v);
-        assert_eq!(loaded, [4, 5, 99, 99, 10, 11, 99, 99]);
-        at.store(&mut buf, covered, &[1, 2, 3, 4, 5, 6, 7, 8], |v| v);
-        assert_eq!(&buf[4..12], &[1, 2, 6, 7, 8, 9, 5, 6]);
-        let top = SpanAt::new(12, 0, 6, buf.len());
-        assert!(!top.whole);
-        let inside = SpanAt::new(0, 0, 6, buf.len());
-        assert!(inside.whole);
-        assert_eq!(inside.load(&buf, 0, 0, |v| v), [0, 1, 2, 3, 6, 7, 8, 9]);
-        assert_eq!(mask_words(0b1000_0001), [u32::MAX, 0, 0, 0, 0, 0, 0, u32::MAX]);
+    fn mask_words_follow_the_lane_bits() {
+        let words = mask_words(0b1000_0000_0000_0001);
+        assert_eq!((words[0], words[1], words[14], words[15]), (u32::MAX, 0, 0, u32::MAX));
     }
 }

@@ -7,7 +7,7 @@
 //! A [`BlockShader`] is the function a triangle's blocks go to, picked per triangle from
 //! the kernel and the triangle's colour source (flat, affine or perspective-correct).
 //!
-//! **Fast loops** cover the common state with no per-fragment branch on state: primary
+//! **Fast loops** (one 8×2 span of four quads at a time, `lanes`) cover the common state with no per-fragment branch on state: primary
 //! colour only (no colour sum, fog, Phong shading, alpha or stencil test), depth test
 //! off or `GL_LESS`/`GL_LEQUAL` on a 16- or 24-bit buffer with or without writes,
 //! blending off or `GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA` with `GL_FUNC_ADD`, any
@@ -27,9 +27,9 @@
 use super::fragment::{self, FragmentState, to_unorm8};
 use super::fragment_ops::{Blend, ColorOp};
 use super::framebuffer::{RenderTarget, Rgba8};
-use super::lanes::{self, F32s, LANE_DX, LANE_DY, LANES, SpanAt, U32s};
+use super::lanes::{self, F32s, LANES, SPAN_WIDTH, U32s};
 use super::raster::Fragment;
-use super::raster::triangle::{BLOCK, BitIter, Triangle};
+use super::raster::triangle::{BLOCK, BitIter, Plane, Triangle};
 use super::vertex::{MAX_VARYINGS, slot};
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc};
 
@@ -156,36 +156,44 @@ fn general_block(t: &mut RenderTarget, s: &FragmentState, tri: &Triangle, bx: us
     }
 }
 
-/// A plane over a span's lanes, whose first lane is at offset (fx, fy).
-#[inline(always)]
-fn plane_lanes(p: &super::raster::triangle::Plane, fx: f32, fy: f32) -> F32s {
-    let mut out = [0.0; LANES];
-    for l in 0..LANES {
-        out[l] = p.at(fx + LANE_DX[l], fy + LANE_DY[l]);
+/// A plane over a block, in parts: [`Plane::row`] for each of the block's eight rows
+/// and [`Plane::column`] for each of its eight columns, so that a span's value is one
+/// addition per lane ([`BlockPlane::at`]), equal to [`Plane::at`].
+struct BlockPlane {
+    rows: [f32; BLOCK],
+    columns: [f32; BLOCK],
+}
+
+impl BlockPlane {
+    /// The plane over the block whose corner pixel is at offset (fx0, fy0).
+    #[inline(always)]
+    fn new(p: &Plane, fx0: f32, fy0: f32) -> Self {
+        const STEPS: [f32; BLOCK] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+        let mut rows = [0.0; BLOCK];
+        let mut columns = [0.0; BLOCK];
+        for i in 0..BLOCK {
+            rows[i] = p.row(fy0 + STEPS[i]);
+            columns[i] = p.column(fx0 + STEPS[i]);
+        }
+        BlockPlane { rows, columns }
     }
-    out
+
+    /// The values over span r (the block's pixel rows 2r and 2r + 1).
+    #[inline(always)]
+    fn at(&self, r: usize) -> F32s {
+        let (lower, upper) = (self.rows[2 * r], self.rows[2 * r + 1]);
+        let mut out = [0.0; LANES];
+        for i in 0..SPAN_WIDTH {
+            out[i] = lower + self.columns[i];
+            out[SPAN_WIDTH + i] = upper + self.columns[i];
+        }
+        out
+    }
 }
 
-/// The 8-bit lane mask of the span at (sx, sy) in a block mask.
-#[inline(always)]
-fn span_mask(mask: u64, sx: usize, sy: usize) -> u8 {
-    let lower = (mask >> (sy * BLOCK + sx)) & 0xF;
-    let upper = (mask >> ((sy + 1) * BLOCK + sx)) & 0xF;
-    (lower | upper << 4) as u8
-}
-
-#[inline(always)]
-fn word(p: Rgba8) -> u32 {
-    u32::from_le_bytes(p)
-}
-
-#[inline(always)]
-fn pixel(w: u32) -> Rgba8 {
-    w.to_le_bytes()
-}
-
-/// The fast loop (module docs), specialised over the colour source, the depth test,
-/// depth writes and source-alpha blending.
+/// The fast loops, one function per specialisation. On x86-64 each also has an AVX2
+/// form (the same code compiled for 256-bit lanes, picked at run time; no FMA, so the
+/// arithmetic is the same), see [`Kernel::shader`].
 fn fast_block<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const BLEND: bool>(
     t: &mut RenderTarget,
     s: &FragmentState,
@@ -194,78 +202,202 @@ fn fast_block<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const BLEND:
     by: usize,
     mask: u64,
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2() {
+        // SAFETY: the CPU has AVX2 (checked at run time).
+        return unsafe { fast_block_avx2::<SOURCE, DEPTH, WRITE, BLEND>(t, s, tri, bx, by, mask) };
+    }
+    fast_block_body::<SOURCE, DEPTH, WRITE, BLEND>(t, s, tri, bx, by, mask)
+}
+
+/// Whether the CPU has AVX2 (detected once; `MINIGL_NO_AVX2` in the environment
+/// declines it, to measure the baseline).
+#[cfg(target_arch = "x86_64")]
+#[inline]
+fn avx2() -> bool {
+    use std::sync::OnceLock;
+    static AVX2: OnceLock<bool> = OnceLock::new();
+    *AVX2
+        .get_or_init(|| std::is_x86_feature_detected!("avx2") && std::env::var_os("MINIGL_NO_AVX2").is_none())
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn fast_block_avx2<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const BLEND: bool>(
+    t: &mut RenderTarget,
+    s: &FragmentState,
+    tri: &Triangle,
+    bx: usize,
+    by: usize,
+    mask: u64,
+) {
+    fast_block_body::<SOURCE, DEPTH, WRITE, BLEND>(t, s, tri, bx, by, mask)
+}
+
+/// A block's rows, each exactly eight elements (no bounds checks in the loops), from
+/// element `start` of a buffer of `width`-element rows that holds them all.
+#[inline(always)]
+fn block_rows<T>(buf: &mut [T], start: usize, width: usize) -> Option<[&mut [T; BLOCK]; BLOCK]> {
+    let mut rows = buf.get_mut(start..)?.chunks_mut(width);
+    let mut out: [Option<&mut [T; BLOCK]>; BLOCK] = Default::default();
+    for slot in &mut out {
+        *slot = rows.next().and_then(|r| r.get_mut(..BLOCK)).and_then(|r| r.try_into().ok());
+    }
+    let [r0, r1, r2, r3, r4, r5, r6, r7] = out;
+    Some([r0?, r1?, r2?, r3?, r4?, r5?, r6?, r7?])
+}
+
+/// A span's lanes from its lower and upper row.
+#[inline(always)]
+fn join(lower: &[u32; SPAN_WIDTH], upper: &[u32; SPAN_WIDTH]) -> U32s {
+    let mut out = [0; LANES];
+    out[..SPAN_WIDTH].copy_from_slice(lower);
+    out[SPAN_WIDTH..].copy_from_slice(upper);
+    out
+}
+
+/// Splits a span's lanes into its lower and upper row.
+#[inline(always)]
+fn halves(lanes: &U32s) -> ([u32; SPAN_WIDTH], [u32; SPAN_WIDTH]) {
+    let mut lower = [0; SPAN_WIDTH];
+    let mut upper = [0; SPAN_WIDTH];
+    lower.copy_from_slice(&lanes[..SPAN_WIDTH]);
+    upper.copy_from_slice(&lanes[SPAN_WIDTH..]);
+    (lower, upper)
+}
+
+/// The fast loop (module docs), specialised over the colour source, the depth test,
+/// depth writes and source-alpha blending. A block that reaches past the target's edge
+/// (the last columns or rows of a window whose size is not a multiple of 8) goes to the
+/// general loop, which draws the same pixels.
+#[inline(always)]
+fn fast_block_body<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const BLEND: bool>(
+    t: &mut RenderTarget,
+    s: &FragmentState,
+    tri: &Triangle,
+    bx: usize,
+    by: usize,
+    mask: u64,
+) {
+    let (width, y0) = (t.width, t.y0);
+    let block_start = (by - y0) * width + bx;
     // A 32-bit depth buffer quantizes beyond what the lanes' conversion holds.
-    if DEPTH != DEPTH_OFF && t.depth.as_ref().is_some_and(|d| d.max > 0xFF_FFFF) {
+    let depth_in_lanes = DEPTH == DEPTH_OFF || t.depth.as_ref().is_none_or(|d| d.max <= 0xFF_FFFF);
+    if bx + BLOCK > width || !depth_in_lanes {
         return general_block(t, s, tri, bx, by, mask);
     }
-    let (width, y0) = (t.width, t.y0);
     let keep = s.keep_mask;
     let RenderTarget { front, back, depth, .. } = t;
     let Some(color) = (if s.front { Some(&mut **front) } else { back.as_deref_mut() }) else { return };
-    let mut depth = if DEPTH != DEPTH_OFF { depth.as_mut() } else { None };
+    let depth = depth.as_mut().filter(|_| DEPTH != DEPTH_OFF);
+    // The block above is shaded next in this column of the tile: start loading its rows.
+    // A block's rows are far apart in memory, too short for the hardware to see a stream.
+    prefetch_rows(color, block_start + BLOCK * width, width);
+    if let Some(d) = &depth {
+        prefetch_rows(d.values, block_start + BLOCK * width, width);
+    }
+    let Some(mut color_rows) = block_rows(color, block_start, width) else {
+        return general_block(t, s, tri, bx, by, mask);
+    };
+    let mut depth_rows = match depth {
+        Some(d) => match block_rows(d.values, block_start, width) {
+            Some(rows) => Some((d.max, rows)),
+            None => return general_block(t, s, tri, bx, by, mask),
+        },
+        None => None,
+    };
     // A flat colour is converted once per block.
     let flat = match &tri.flat {
-        Some((v, _)) if SOURCE == FLAT => word([v[0], v[1], v[2], v[3]].map(to_unorm8)),
-        _ => 0,
+        Some((v, _)) if SOURCE == FLAT => bytemuck::cast([v[0], v[1], v[2], v[3]].map(to_unorm8)),
+        _ => 0u32,
     };
-    let planes = &tri.varyings;
-    for sy in (0..BLOCK).step_by(2) {
-        for sx in (0..BLOCK).step_by(4) {
-            let covered = span_mask(mask, sx, sy);
-            if covered == 0 {
+    let (fx0, fy0) = tri.offsets(bx, by);
+    let z = BlockPlane::new(&tri.z, fx0, fy0);
+    let smooth = |k: usize| BlockPlane::new(&tri.varyings[slot::COLOR + k], fx0, fy0);
+    let rgba = (SOURCE != FLAT).then(|| [smooth(0), smooth(1), smooth(2), smooth(3)]);
+    let inv_w = (SOURCE == PERSPECTIVE).then(|| BlockPlane::new(&tri.inv_w.unwrap_or_default(), fx0, fy0));
+    for r in 0..BLOCK / 2 {
+        let covered = (mask >> (2 * r * BLOCK)) as u16;
+        if covered == 0 {
+            continue;
+        }
+        // Most spans of a large triangle are wholly covered and wholly pass: those
+        // write without selecting (and without reading the colour they replace).
+        let mut pass = if covered == u16::MAX { [u32::MAX; LANES] } else { lanes::mask_words(covered) };
+        if let Some((max, rows)) = depth_rows.as_mut() {
+            let quantized = lanes::quantize_depth(&z.at(r), *max);
+            let stored = join(rows[2 * r], rows[2 * r + 1]);
+            for l in 0..LANES {
+                let passes =
+                    if DEPTH == DEPTH_LESS { quantized[l] < stored[l] } else { quantized[l] <= stored[l] };
+                pass[l] &= 0u32.wrapping_sub(passes as u32);
+            }
+            if pass == [0; LANES] {
                 continue;
             }
-            let (x, y) = (bx + sx, by + sy);
-            let at = SpanAt::new((y - y0) * width + x, x, width, color.len());
-            let (fx, fy) = tri.offsets(x, y);
-            let mut pass = lanes::mask_words(covered);
-            if let Some(d) = depth.as_mut() {
-                let z = lanes::quantize_depth(&plane_lanes(&tri.z, fx, fy), d.max);
-                let stored = at.load(d.values, covered, 0, |v| v);
-                for l in 0..LANES {
-                    let passes = if DEPTH == DEPTH_LESS { z[l] < stored[l] } else { z[l] <= stored[l] };
-                    pass[l] &= 0u32.wrapping_sub(passes as u32);
-                }
-                if pass == [0; LANES] {
-                    continue;
-                }
-                if WRITE {
-                    at.store(d.values, covered, &lanes::select(&pass, &z, &stored), |v| v);
-                }
+            if WRITE {
+                let new = if pass == [u32::MAX; LANES] {
+                    quantized
+                } else {
+                    lanes::select(&pass, &quantized, &stored)
+                };
+                (*rows[2 * r], *rows[2 * r + 1]) = halves(&new);
             }
-            let src: U32s = if SOURCE == FLAT {
-                [flat; LANES]
-            } else {
-                let mut rgba = [
-                    plane_lanes(&planes[slot::COLOR], fx, fy),
-                    plane_lanes(&planes[slot::COLOR + 1], fx, fy),
-                    plane_lanes(&planes[slot::COLOR + 2], fx, fy),
-                    plane_lanes(&planes[slot::COLOR + 3], fx, fy),
-                ];
-                if SOURCE == PERSPECTIVE {
-                    let inv_w = plane_lanes(&tri.inv_w.unwrap_or_default(), fx, fy);
-                    let mut w = [0.0; LANES];
-                    for l in 0..LANES {
-                        w[l] = 1.0 / inv_w[l];
-                    }
-                    for channel in &mut rgba {
-                        for l in 0..LANES {
-                            channel[l] *= w[l];
-                        }
-                    }
-                }
-                let [r, g, b, a] = rgba.each_ref().map(lanes::unorm8);
-                lanes::pack(&r, &g, &b, &a)
-            };
-            let dst = at.load(color, covered, 0, word);
-            let src = if BLEND { lanes::blend_src_alpha(&src, &dst) } else { src };
-            let mut out = [0u32; LANES];
-            for l in 0..LANES {
-                out[l] = (dst[l] & keep) | (src[l] & !keep);
-            }
-            at.store(color, covered, &lanes::select(&pass, &out, &dst), pixel);
         }
+        let src: U32s = match &rgba {
+            None => [flat; LANES],
+            Some([pr, pg, pb, pa]) => {
+                let (mut red, mut green, mut blue, mut alpha) = (pr.at(r), pg.at(r), pb.at(r), pa.at(r));
+                if let Some(inv_w) = &inv_w {
+                    let inv_w = inv_w.at(r);
+                    for l in 0..LANES {
+                        let w = 1.0 / inv_w[l];
+                        red[l] *= w;
+                        green[l] *= w;
+                        blue[l] *= w;
+                        alpha[l] *= w;
+                    }
+                }
+                lanes::pack(
+                    &lanes::unorm8(&red),
+                    &lanes::unorm8(&green),
+                    &lanes::unorm8(&blue),
+                    &lanes::unorm8(&alpha),
+                )
+            }
+        };
+        let (lower, upper) = color_rows.split_at_mut(2 * r + 1);
+        let (lower, upper): (&mut [Rgba8; BLOCK], &mut [Rgba8; BLOCK]) = (lower[2 * r], upper[0]);
+        if !BLEND && keep == 0 && pass == [u32::MAX; LANES] {
+            let (lo, hi) = halves(&src);
+            (*lower, *upper) = (bytemuck::cast(lo), bytemuck::cast(hi));
+            continue;
+        }
+        let dst = join(&bytemuck::cast(*lower), &bytemuck::cast(*upper));
+        let src = if BLEND { lanes::blend_src_alpha(&src, &dst) } else { src };
+        let mut out = [0u32; LANES];
+        for l in 0..LANES {
+            let new = (dst[l] & keep) | (src[l] & !keep);
+            out[l] = (new & pass[l]) | (dst[l] & !pass[l]);
+        }
+        let (lo, hi) = halves(&out);
+        (*lower, *upper) = (bytemuck::cast(lo), bytemuck::cast(hi));
     }
+}
+
+/// Asks the cache for the rows of the block starting at element `start` of `buf` (a
+/// hint: nothing is read, and addresses past the buffer are never dereferenced).
+#[inline(always)]
+fn prefetch_rows<T>(buf: &[T], start: usize, width: usize) {
+    #[cfg(target_arch = "x86_64")]
+    for row in 0..BLOCK {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        let at = buf.as_ptr().wrapping_add(start + row * width);
+        // SAFETY: a prefetch is a hint that never faults, whatever the address.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(at as *const i8) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (buf, start, width);
 }
 
 #[cfg(test)]

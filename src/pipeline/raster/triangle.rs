@@ -18,7 +18,7 @@
 //! 64-bit mask, bit `8·ly + lx` for pixel (bx + lx, by + ly). The fragment core
 //! (`pipeline::quad`) shades the block as 2×2 quads.
 //!
-//! **Interpolation.** Every attribute is a [`Plane`] `a(x, y) = c + ∂a/∂x·Δx + ∂a/∂y·Δy`
+//! **Interpolation.** Every attribute is a [`Plane`] `a(x, y) = (c + ∂a/∂y·Δy) + ∂a/∂x·Δx`
 //! over the integer pixel offsets (Δx, Δy) from the pixel holding the first vertex,
 //! set up once per triangle (in f64, stored in f32). Depth is linear in window space
 //! (§3.5.1, `z = Σ λᵢ zᵢ`). Varyings interpolate perspective-correctly (eq. 3.9): the
@@ -66,10 +66,24 @@ pub struct Plane {
 
 impl Plane {
     /// The value at offset (fx, fy) (integers held exactly in f32). Every evaluation,
-    /// scalar or lane-wise, uses this expression in this order.
+    /// scalar or lane-wise, uses this expression in this order: the row part first, so
+    /// the fragment core can hoist each part out of its loops ([`Plane::row`],
+    /// [`Plane::column`]) and add them per span.
     #[inline(always)]
     pub fn at(&self, fx: f32, fy: f32) -> f32 {
-        self.c + self.dx * fx + self.dy * fy
+        self.row(fy) + self.column(fx)
+    }
+
+    /// The part of [`Plane::at`] that depends on the row.
+    #[inline(always)]
+    pub fn row(&self, fy: f32) -> f32 {
+        self.c + self.dy * fy
+    }
+
+    /// The part of [`Plane::at`] that depends on the column.
+    #[inline(always)]
+    pub fn column(&self, fx: f32) -> f32 {
+        self.dx * fx
     }
 }
 
