@@ -9,7 +9,7 @@ fn render(size: usize, f: impl FnOnce(&mut Gl)) -> Vec<[u8; 4]> {
     ctx.with(|gl| {
         f(gl);
         assert_eq!(gl.get_error(), gl::NO_ERROR);
-        gl.framebuffer().front.clone()
+        gl.framebuffer().front.to_vec()
     })
     .unwrap()
 }

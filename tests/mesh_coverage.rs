@@ -86,7 +86,7 @@ fn mesh_pixels(mode: u32, size: usize, grid_layout: &Grid) -> Vec<[u8; 4]> {
             }
         }
         assert_eq!(gl.get_error(), gl::NO_ERROR);
-        gl.framebuffer().front.clone()
+        gl.framebuffer().front.to_vec()
     })
     .unwrap()
 }

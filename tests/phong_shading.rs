@@ -36,7 +36,7 @@ fn render(f: impl FnOnce(&mut Gl)) -> Vec<[u8; 4]> {
             gl.load_identity();
             f(gl);
             assert_eq!(gl.get_error(), gl::NO_ERROR);
-            gl.framebuffer().front.clone()
+            gl.framebuffer().front.to_vec()
         })
         .unwrap()
 }

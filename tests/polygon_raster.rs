@@ -22,7 +22,7 @@ fn render(f: impl FnOnce(&mut Gl)) -> Vec<[u8; 4]> {
         pixel_ortho(gl);
         f(gl);
         assert_eq!(gl.get_error(), gl::NO_ERROR);
-        gl.framebuffer().front.clone()
+        gl.framebuffer().front.to_vec()
     })
 }
 

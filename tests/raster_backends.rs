@@ -175,7 +175,7 @@ fn render(backend: RasterBackend, threads: usize) -> Buffers {
             scene(gl);
             let fb = gl.framebuffer();
             (
-                fb.front.clone(),
+                fb.front.to_vec(),
                 fb.back.clone().unwrap(),
                 fb.depth.as_ref().unwrap().values.clone(),
                 fb.stencil.clone().unwrap(),

@@ -34,7 +34,7 @@ use crate::error::{ErrorFlag, GlError, GlResult};
 use crate::objects::ShareGroup;
 use crate::pipeline::backend::RasterBackend;
 use crate::pipeline::bins::Bins;
-use crate::pipeline::framebuffer::{Framebuffer, FramebufferConfig};
+use crate::pipeline::framebuffer::{Framebuffer, FramebufferConfig, Rgba8};
 use crate::pipeline::present::ExternalBuffer;
 use crate::state::GlState;
 use std::sync::Arc;
@@ -151,10 +151,29 @@ impl Gl {
     }
 
     /// Attaches (or detaches, with `None`) the caller-owned buffer the colour buffer is
-    /// presented into. The buffer must have the framebuffer's size.
+    /// rendered or presented into. The buffer must have the framebuffer's size.
+    ///
+    /// A buffer the pipeline can render into ([`ExternalBuffer::is_direct_for`]) becomes
+    /// the front colour buffer itself; any other is converted into at flush points.
+    /// Binding the same memory again in another layout (`OSMesaPixelStore`) keeps the
+    /// framebuffer's image; new memory is the colour buffer as it stands (direct) or is
+    /// overwritten at the next flush point (converted). Detached memory is never read or
+    /// written again.
     pub(crate) fn set_external_buffer(&mut self, buffer: Option<ExternalBuffer>) {
         // Queued drawing is rasterized (it was drawn before the change), not presented.
         self.finish_rendering();
+        let (w, h) = (self.fb.width(), self.fb.height());
+        let same_memory = matches!((self.external, buffer), (Some(a), Some(b)) if a.ptr() == b.ptr());
+        let direct = buffer.filter(|b| b.is_direct_for(w, h) && self.fb.back.is_none());
+        if !(same_memory && direct.is_some() && self.fb.front_is_attached()) {
+            self.fb.detach_front(same_memory);
+            if let Some(external) = direct {
+                // SAFETY: `ExternalBuffer::new`'s contract: valid for the whole buffer
+                // while attached; `is_direct_for` checked it has this framebuffer's front
+                // buffer layout. It is detached before any other buffer is attached.
+                unsafe { self.fb.attach_front(external.ptr() as *mut Rgba8, same_memory) };
+            }
+        }
         self.external = buffer;
     }
 
@@ -162,7 +181,7 @@ impl Gl {
     /// renders into caller memory, the colour buffer is presented there.
     pub(crate) fn flush_rendering(&mut self) {
         self.finish_rendering();
-        if let Some(external) = self.external {
+        if let (Some(external), false) = (self.external, self.fb.front_is_attached()) {
             let (w, h) = (self.fb.width(), self.fb.height());
             external.present(&self.fb.front, w, h);
         }

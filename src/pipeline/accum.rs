@@ -90,7 +90,8 @@ pub fn apply(fb: &mut Framebuffer, op: AccumOp, rect: PixelRect, targets: AccumT
         }
         AccumOp::Return(value) => {
             let mask = targets.color_mask;
-            for (wanted, buffer) in [(targets.front, Some(front)), (targets.back, back.as_mut())] {
+            for (wanted, buffer) in [(targets.front, Some(&mut **front)), (targets.back, back.as_deref_mut())]
+            {
                 let (true, Some(buffer)) = (wanted, buffer) else { continue };
                 for y in rows.clone() {
                     for (p, a) in buffer[row_span(y)].iter_mut().zip(&accum[row_span(y)]) {
@@ -129,9 +130,9 @@ mod tests {
             back: false,
             color_mask: [true; 4],
         };
-        fb.front = vec![[255, 0, 0, 255], [0, 255, 0, 255]];
+        fb.front = vec![[255, 0, 0, 255], [0, 255, 0, 255]].into();
         apply(&mut fb, AccumOp::Load(0.5), all, t);
-        fb.front = vec![[0, 0, 255, 255], [0, 255, 0, 255]];
+        fb.front = vec![[0, 0, 255, 255], [0, 255, 0, 255]].into();
         apply(&mut fb, AccumOp::Accum(0.5), all, t);
         apply(&mut fb, AccumOp::Return(1.0), all, t);
         assert_eq!(fb.front[0], [127, 0, 127, 255]);

@@ -7,6 +7,11 @@
 //! kept in a `u32` whatever the bit count (16, 24 or 32). Stencil is 8 bits. PNG export
 //! and OSMesa's `Y_UP = 0` flip rows at the edge, never here. The optional accumulation
 //! buffer holds four signed 16-bit normalized components per pixel.
+//!
+//! The front colour buffer is a [`ColorStorage`]: the framebuffer's own memory, or —
+//! while an OSMesa-style caller buffer of exactly this layout is attached
+//! ([`Framebuffer::attach_front`]) — the caller's memory itself, so rendering needs no
+//! copy at flush points (DESIGN.md principle 9: once detached, never touched again).
 
 use std::collections::TryReserveError;
 
@@ -14,6 +19,73 @@ use std::collections::TryReserveError;
 pub const MAX_DIMENSION: usize = 16384;
 
 pub type Rgba8 = [u8; 4];
+
+/// Where a colour buffer's pixels live.
+pub enum ColorStorage {
+    /// The framebuffer's own memory.
+    Owned(Vec<Rgba8>),
+    /// Caller memory of `len` pixels, attached by [`Framebuffer::attach_front`] under
+    /// its contract; the owned buffer waits in `spare` for the detach.
+    Borrowed { ptr: *mut Rgba8, len: usize, spare: Vec<Rgba8> },
+}
+
+// SAFETY: borrowed memory is only touched by the context that owns the framebuffer,
+// under its lock, and `attach_front`'s caller promised it stays valid while attached.
+unsafe impl Send for ColorStorage {}
+unsafe impl Sync for ColorStorage {}
+
+impl std::ops::Deref for ColorStorage {
+    type Target = [Rgba8];
+    fn deref(&self) -> &[Rgba8] {
+        match self {
+            ColorStorage::Owned(v) => v,
+            // SAFETY: `attach_front`'s contract: valid for `len` pixels while attached.
+            ColorStorage::Borrowed { ptr, len, .. } => unsafe { std::slice::from_raw_parts(*ptr, *len) },
+        }
+    }
+}
+
+impl std::ops::DerefMut for ColorStorage {
+    fn deref_mut(&mut self) -> &mut [Rgba8] {
+        match self {
+            ColorStorage::Owned(v) => v,
+            // SAFETY: as for `deref`; `&mut self` makes this the only access.
+            ColorStorage::Borrowed { ptr, len, .. } => unsafe { std::slice::from_raw_parts_mut(*ptr, *len) },
+        }
+    }
+}
+
+impl Clone for ColorStorage {
+    /// A copy in owned memory.
+    fn clone(&self) -> Self {
+        ColorStorage::Owned(self.to_vec())
+    }
+}
+
+impl std::fmt::Debug for ColorStorage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let kind = if matches!(self, ColorStorage::Owned(_)) { "owned" } else { "borrowed" };
+        write!(f, "ColorStorage({kind}, {} pixels)", self.len())
+    }
+}
+
+impl PartialEq for ColorStorage {
+    fn eq(&self, other: &Self) -> bool {
+        **self == **other
+    }
+}
+
+impl PartialEq<Vec<Rgba8>> for ColorStorage {
+    fn eq(&self, other: &Vec<Rgba8>) -> bool {
+        **self == **other
+    }
+}
+
+impl From<Vec<Rgba8>> for ColorStorage {
+    fn from(v: Vec<Rgba8>) -> Self {
+        ColorStorage::Owned(v)
+    }
+}
 
 /// What a context asks of its framebuffer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -108,7 +180,7 @@ impl RenderTarget<'_> {
 #[derive(Debug, Clone)]
 pub struct Framebuffer {
     config: FramebufferConfig,
-    pub front: Vec<Rgba8>,
+    pub front: ColorStorage,
     pub back: Option<Vec<Rgba8>>,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<Vec<u8>>,
@@ -135,7 +207,7 @@ impl Framebuffer {
         let len = config.width * config.height;
         Ok(Framebuffer {
             config,
-            front: zeroed(len, [0; 4])?,
+            front: ColorStorage::Owned(zeroed(len, [0; 4])?),
             back: if config.double_buffered { Some(zeroed(len, [0; 4])?) } else { None },
             depth: if config.depth_bits > 0 {
                 Some(DepthBuffer { bits: config.depth_bits, values: zeroed(len, 0)? })
@@ -160,14 +232,14 @@ impl Framebuffer {
     /// A colour buffer, if the framebuffer has it.
     pub fn color(&self, id: ColorBufferId) -> Option<&[Rgba8]> {
         match id {
-            ColorBufferId::Front => Some(&self.front),
+            ColorBufferId::Front => Some(&*self.front),
             ColorBufferId::Back => self.back.as_deref(),
         }
     }
 
     pub fn color_mut(&mut self, id: ColorBufferId) -> Option<&mut [Rgba8]> {
         match id {
-            ColorBufferId::Front => Some(&mut self.front),
+            ColorBufferId::Front => Some(&mut *self.front),
             ColorBufferId::Back => self.back.as_deref_mut(),
         }
     }
@@ -212,11 +284,56 @@ impl Framebuffer {
         bands
     }
 
+    /// Makes the caller's memory at `ptr` the front colour buffer until
+    /// [`Framebuffer::detach_front`] or the framebuffer is dropped. With `carry`, the
+    /// framebuffer's image is first copied into it (the same buffer, bound again in
+    /// this layout); without, the memory's own contents are the framebuffer's from now
+    /// on (as Mesa's OSMesa binds a buffer). Only for a single-buffered framebuffer
+    /// (front and back never exchange caller memory).
+    ///
+    /// # Safety
+    /// `ptr` must be valid for reads and writes of `width × height` RGBA8 pixels, rows
+    /// bottom-up with no padding, and not be accessed by anyone else during minigl
+    /// calls, until it is detached.
+    pub unsafe fn attach_front(&mut self, ptr: *mut Rgba8, carry: bool) {
+        debug_assert!(self.back.is_none() && !ptr.is_null());
+        self.detach_front(false);
+        let len = self.width() * self.height();
+        let ColorStorage::Owned(spare) = std::mem::replace(&mut self.front, ColorStorage::Owned(Vec::new()))
+        else {
+            unreachable!("detached above")
+        };
+        if carry {
+            // SAFETY: the caller's contract: valid for `len` pixels.
+            unsafe { std::slice::from_raw_parts_mut(ptr, len) }.copy_from_slice(&spare[..len]);
+        }
+        self.front = ColorStorage::Borrowed { ptr, len, spare };
+    }
+
+    /// Goes back to the framebuffer's own front buffer. With `keep`, the image in the
+    /// caller's memory (still bound, in another layout) is copied into it first;
+    /// without, the caller's memory is not read again (it may already be freed) and the
+    /// own buffer holds what it held before the attach.
+    pub fn detach_front(&mut self, keep: bool) {
+        if let ColorStorage::Borrowed { ptr, len, spare } = &mut self.front {
+            if keep {
+                // SAFETY: still attached: `attach_front`'s contract holds.
+                spare.copy_from_slice(unsafe { std::slice::from_raw_parts(*ptr, *len) });
+            }
+            self.front = ColorStorage::Owned(std::mem::take(spare));
+        }
+    }
+
+    /// Whether the front buffer is caller memory.
+    pub fn front_is_attached(&self) -> bool {
+        matches!(self.front, ColorStorage::Borrowed { .. })
+    }
+
     /// Presents the back buffer: front and back exchange (the new back buffer's contents
     /// are undefined by GL; here they are the old front's). No-op when single buffered.
     pub fn swap(&mut self) {
-        if let Some(back) = self.back.as_mut() {
-            std::mem::swap(&mut self.front, back);
+        if let (Some(back), ColorStorage::Owned(front)) = (self.back.as_mut(), &mut self.front) {
+            std::mem::swap(front, back);
         }
     }
 }

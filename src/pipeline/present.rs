@@ -89,6 +89,17 @@ impl ExternalBuffer {
         self.ptr
     }
 
+    /// Whether the pipeline can render straight into this buffer as the front colour
+    /// buffer of a `width` × `height` framebuffer: the bytes R, G, B, A, bottom row
+    /// first, rows without padding, the framebuffer's size. Other layouts are converted
+    /// at flush points ([`ExternalBuffer::present`]).
+    pub fn is_direct_for(&self, width: usize, height: usize) -> bool {
+        self.format == ExternalFormat::Rgba
+            && self.y_up
+            && self.row_length == self.width
+            && (self.width, self.height) == (width, height)
+    }
+
     /// Copies `color` (bottom row first, `width` × `height`) into the caller's buffer.
     pub fn present(&self, color: &[Rgba8], width: usize, height: usize) {
         let bpp = self.format.bytes_per_pixel();

@@ -143,7 +143,9 @@ static void rgba_context(void) {
     CHECK_GL_ERROR(GL_INVALID_ENUM);
     check_integer(OSMESA_ROW_LENGTH, 0, "OSMESA_ROW_LENGTH after errors");
 
-    /* OSMESA_ROW_LENGTH: rows of W + 3 pixels; the padding is never written. */
+    /* OSMESA_ROW_LENGTH: rows of W + 3 pixels; the padding is never written. A newly
+       bound buffer is the colour buffer as it stands (minigl renders into RGBA buffers
+       directly, as classic Mesa did), so the image is drawn again. */
     const int row_length = W + 3;
     GLubyte *padded = malloc((size_t)row_length * H * 4);
     CHECK(padded != NULL, "malloc");
@@ -151,6 +153,7 @@ static void rgba_context(void) {
     CHECK(OSMesaMakeCurrent(ctx, padded, GL_UNSIGNED_BYTE, W, H), "OSMesaMakeCurrent (padded)");
     OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length);
     check_integer(OSMESA_ROW_LENGTH, row_length, "OSMESA_ROW_LENGTH");
+    draw_test_image();
     glFinish();
     check_rgba(padded, row_length, 1, "RGBA, row length W + 3");
     for (int y = 0; y < H; y++)
