@@ -4,8 +4,10 @@
 //! the thread-local current context (the lock and the lookup every `gl::*` call pays),
 //! full-window and scissored clears, glReadPixels in the fast (RGBA / UNSIGNED_BYTE) and
 //! a converting (RGB / FLOAT) format, fill rates of large and small triangles, and the
-//! cost of lighting per vertex and per fragment (Phong shading), each round ending in
-//! `glFinish` so queued work is counted. `MINIGL_RASTERIZER=immediate`
+//! cost of lighting per vertex and per fragment (Phong shading), a lit 20 000-triangle
+//! torus in perspective (the geometry-bound scene), each round ending in `glFinish` so
+//! queued work is counted, and what one immediate-mode call costs inside
+//! `glBegin`/`glEnd`. `MINIGL_RASTERIZER=immediate`
 //! measures the immediate back end instead of the binned one.
 
 use minigl::Context;
@@ -24,6 +26,25 @@ fn best_rate(mut f: impl FnMut() -> u64) -> f64 {
         best = best.max(work as f64 / start.elapsed().as_secs_f64());
     }
     best
+}
+
+/// The (normal, position) of each vertex of a torus (major radius 1, minor 0.4) of
+/// `rings` × `sides` quads, two triangles each.
+fn torus_vertices(rings: usize, sides: usize) -> Vec<([f32; 3], [f32; 3])> {
+    use std::f64::consts::TAU;
+    let mut out = Vec::with_capacity(6 * rings * sides);
+    for ring in 0..rings {
+        for side in 0..sides {
+            for (dr, ds) in [(0, 0), (1, 0), (1, 1), (0, 0), (1, 1), (0, 1)] {
+                let u = TAU * (ring + dr) as f64 / rings as f64;
+                let v = TAU * (side + ds) as f64 / sides as f64;
+                let n = [u.cos() * v.cos(), u.sin() * v.cos(), v.sin()];
+                let p = [u.cos() + 0.4 * n[0], u.sin() + 0.4 * n[1], 0.4 * n[2]];
+                out.push((n.map(|c| c as f32), p.map(|c| c as f32)));
+            }
+        }
+    }
+    out
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -48,6 +69,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         1000
     });
     println!("{:<44} {:>10.1} ns/call", "gl::GetIntegerv(GL_VIEWPORT)", 1e9 / gets);
+
+    // Immediate-mode calls between glBegin and glEnd, the draw at glEnd skipped (an
+    // empty scissor box): what appending one vertex to the batch costs.
+    gl::Enable(gl::SCISSOR_TEST);
+    gl::Scissor(0, 0, 0, 0);
+    let batch = |f: &dyn Fn(f32)| {
+        gl::Begin(gl::TRIANGLES);
+        for i in 0..30_000 {
+            f(i as f32 * 1e-4);
+        }
+        gl::End();
+        30_000
+    };
+    let vertices = best_rate(|| batch(&|f| gl::Vertex3f(f, 0.5, 0.25)));
+    println!("{:<44} {:>10.1} ns/call", "gl::Vertex3f between glBegin and glEnd", 1e9 / vertices);
+    let normals = best_rate(|| batch(&|f| gl::Normal3f(f, 0.0, 1.0)));
+    println!("{:<44} {:>10.1} ns/call", "gl::Normal3f between glBegin and glEnd", 1e9 / normals);
+    gl::Disable(gl::SCISSOR_TEST);
+    gl::Scissor(0, 0, w as i32, h as i32);
 
     let pixels = (w * h) as u64;
     let clear = best_rate(|| {
@@ -177,6 +217,36 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         30_000
     });
     println!("{:<44} {:>10.2} M/s", "lit vertices (Gouraud, 1 light), per vertex", lit_vertices / 1e6);
+    // The geometry-bound scene: a torus of 20 000 lit triangles (one directional light,
+    // specular) in perspective with the depth test, a normal and a vertex call each.
+    let torus = torus_vertices(100, 100);
+    gl::MatrixMode(gl::PROJECTION);
+    gl::Frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
+    gl::MatrixMode(gl::MODELVIEW);
+    let sun = [1.0f32, 1.0, 2.0, 0.0];
+    unsafe { gl::Lightfv(gl::LIGHT0, gl::POSITION, sun.as_ptr()) };
+    gl::Translatef(0.0, 0.0, -3.2);
+    gl::Rotatef(-60.0, 1.0, 0.0, 0.0);
+    gl::Enable(gl::DEPTH_TEST);
+    gl::DepthFunc(gl::LESS);
+    let lit_mesh = best_rate(|| {
+        gl::Clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        gl::Begin(gl::TRIANGLES);
+        for &(n, p) in &torus {
+            gl::Normal3f(n[0], n[1], n[2]);
+            gl::Vertex3f(p[0], p[1], p[2]);
+        }
+        gl::End();
+        gl::Finish();
+        torus.len() as u64 / 3
+    });
+    println!("{:<44} {:>10.3} M/s", "lit torus (20 000 triangles, depth), per triangle", lit_mesh / 1e6);
+    gl::Disable(gl::DEPTH_TEST);
+    gl::LoadIdentity();
+    gl::MatrixMode(gl::PROJECTION);
+    gl::LoadIdentity();
+    gl::MatrixMode(gl::MODELVIEW);
+    unsafe { gl::Lightfv(gl::LIGHT0, gl::POSITION, position.as_ptr()) };
     gl::ShadeModel(gl::MGL_PHONG);
     let phong = best_rate(|| {
         quad(0.0);
