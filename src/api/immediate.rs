@@ -1,9 +1,12 @@
 //! Immediate mode (GL 2.1 §2.6–2.7): `glBegin` / `glEnd` and the current vertex
 //! attributes, `glRect` (§2.10), `glShadeModel` (§2.14.7).
 //!
-//! Between `glBegin` and `glEnd` each `glVertex` appends the position with a copy of
-//! the current attributes to the context's vertex batch (a `Vec` kept across batches,
-//! so steady-state drawing does not allocate); `glEnd` hands the batch to the draw.
+//! Between `glBegin` and `glEnd` each `glVertex` appends to the context's vertex batch
+//! (`VertexBatch`, one array per attribute, kept across batches so steady-state drawing
+//! does not allocate): its position, and the current value of each attribute that
+//! changed since `glBegin`. An attribute command inside tells the batch first, so an
+//! attribute nothing changes stays one value for the whole batch; `glEnd` hands the
+//! batch to the draw.
 //! Only the commands §2.6.3 lists are legal inside; every other command checks
 //! `Gl::reject_in_begin_end` first and is `GL_INVALID_OPERATION` there.
 
@@ -11,11 +14,12 @@ use super::Gl;
 use crate::enums as gl;
 use crate::error::GlError;
 use crate::pipeline::assembly::PrimitiveMode;
-use crate::pipeline::vertex::ObjectVertex;
+use crate::pipeline::vertex::AttributeValue;
 use crate::state::ShadeModel;
 use crate::state::enable::MAX_TEXTURE_UNITS;
 use crate::types::*;
 use glam::Vec4;
+use std::collections::TryReserveError;
 
 impl TryFrom<GLenum> for PrimitiveMode {
     type Error = GLenum;
@@ -69,7 +73,7 @@ impl Gl {
         }
         match PrimitiveMode::try_from(mode) {
             Ok(mode) => {
-                self.immediate_vertices.clear();
+                self.immediate_vertices.start(&self.state.current);
                 self.immediate_materials.clear();
                 self.material_changed = false;
                 self.begin_mode = Some(mode);
@@ -87,28 +91,40 @@ impl Gl {
 
     /// `glVertex4f`; the other `glVertex` forms convert to it. Outside Begin/End a
     /// vertex has no effect (§2.6.3 leaves it undefined; Mesa ignores it too).
+    #[inline]
     pub fn vertex4f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
         if self.begin_mode.is_none() {
             return;
         }
-        if self.immediate_vertices.try_reserve(1).is_err() {
-            return self.errors.record(GlError::out_of_memory("glVertex", "the vertex batch cannot grow"));
-        }
         let material = self.batch_material();
-        let c = &self.state.current;
-        self.immediate_vertices.push(ObjectVertex {
-            position: Vec4::new(x, y, z, w),
-            color: c.color,
-            secondary_color: c.secondary_color,
-            normal: c.normal,
-            texcoords: c.texcoords,
-            fog_coord: c.fog_coord,
-            edge_flag: c.edge_flag,
-            material,
-        });
+        let batch = &mut self.immediate_vertices;
+        let pushed = batch
+            .may_change(AttributeValue::Material(material))
+            .and_then(|()| batch.push(Vec4::new(x, y, z, w), &self.state.current, material));
+        if pushed.is_err() {
+            self.errors.record(GlError::out_of_memory("glVertex", "the vertex batch cannot grow"));
+        }
+    }
+
+    /// Inside `glBegin`/`glEnd`, tells the batch that the current attribute becomes
+    /// `value` (false, with `GL_OUT_OF_MEMORY` recorded, when the batch cannot hold a
+    /// value per vertex: the command then changes nothing).
+    #[inline]
+    fn batch_may_change(&mut self, call: &'static str, value: AttributeValue) -> bool {
+        if self.begin_mode.is_none() {
+            return true;
+        }
+        let r: Result<(), TryReserveError> = self.immediate_vertices.may_change(value);
+        if r.is_err() {
+            self.errors.record(GlError::out_of_memory(call, "the vertex batch cannot grow"));
+        }
+        r.is_ok()
     }
 
     pub fn color4f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+        if !self.batch_may_change("glColor", AttributeValue::Color([r, g, b, a])) {
+            return;
+        }
         self.state.current.color = [r, g, b, a];
         // GL 2.1 §2.14.3: tracked material parameters follow the current colour.
         self.track_current_color();
@@ -117,15 +133,23 @@ impl Gl {
     /// `glSecondaryColor3f` (GL 1.4): alpha stays 1... as the spec's current secondary
     /// colour has no settable alpha.
     pub fn secondary_color3f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat) {
-        self.state.current.secondary_color = [r, g, b, 1.0];
+        let color = [r, g, b, 1.0];
+        if self.batch_may_change("glSecondaryColor", AttributeValue::SecondaryColor(color)) {
+            self.state.current.secondary_color = color;
+        }
     }
 
+    #[inline]
     pub fn normal3f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
-        self.state.current.normal = [x, y, z];
+        if self.batch_may_change("glNormal", AttributeValue::Normal([x, y, z])) {
+            self.state.current.normal = [x, y, z];
+        }
     }
 
     pub fn tex_coord4f(&mut self, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
-        self.state.current.texcoords[0] = [s, t, r, q];
+        if self.batch_may_change("glTexCoord", AttributeValue::TexCoord(0, [s, t, r, q])) {
+            self.state.current.texcoords[0] = [s, t, r, q];
+        }
     }
 
     /// `glMultiTexCoord4f` (GL 1.3): `target` is `GL_TEXTUREi`, i < the coordinate sets.
@@ -134,15 +158,21 @@ impl Gl {
         if unit >= MAX_TEXTURE_UNITS {
             return self.errors.record(GlError::invalid_enum("glMultiTexCoord", "target", target));
         }
-        self.state.current.texcoords[unit] = [s, t, r, q];
+        if self.batch_may_change("glMultiTexCoord", AttributeValue::TexCoord(unit, [s, t, r, q])) {
+            self.state.current.texcoords[unit] = [s, t, r, q];
+        }
     }
 
     pub fn fog_coordf(&mut self, coord: GLfloat) {
-        self.state.current.fog_coord = coord;
+        if self.batch_may_change("glFogCoord", AttributeValue::FogCoord(coord)) {
+            self.state.current.fog_coord = coord;
+        }
     }
 
     pub fn edge_flag(&mut self, flag: GLboolean) {
-        self.state.current.edge_flag = flag != 0;
+        if self.batch_may_change("glEdgeFlag", AttributeValue::EdgeFlag(flag != 0)) {
+            self.state.current.edge_flag = flag != 0;
+        }
     }
 
     /// `glIndexf`: stored (colour index mode is not offered, so it never draws).

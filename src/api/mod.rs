@@ -53,7 +53,7 @@ pub struct Gl {
     /// The mode of the open `glBegin`, if any.
     pub(crate) begin_mode: Option<crate::pipeline::assembly::PrimitiveMode>,
     /// The vertices of the open (or last) `glBegin` batch; kept for its capacity.
-    pub(crate) immediate_vertices: Vec<crate::pipeline::vertex::ObjectVertex>,
+    pub(crate) immediate_vertices: crate::pipeline::vertex::VertexBatch,
     /// The front and back materials the open batch's vertices refer to by index
     /// (`glMaterial` between `glBegin` and `glEnd`, see `lighting.rs`).
     pub(crate) immediate_materials: Vec<[crate::state::lighting::Material; 2]>,
@@ -83,7 +83,7 @@ impl Gl {
             external: None,
             window_bound: config.width > 0 && config.height > 0,
             begin_mode: None,
-            immediate_vertices: Vec::new(),
+            immediate_vertices: Default::default(),
             immediate_materials: Vec::new(),
             material_changed: false,
             draw_scratch: Default::default(),

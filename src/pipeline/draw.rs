@@ -15,7 +15,7 @@ use super::clip::{self, ClipPlanes};
 use super::fragment::FragmentState;
 use super::raster;
 use super::setup::{self, PolygonSetup};
-use super::vertex::{self, ClipVertex, FixedFunctionVertex, ObjectVertex, Varyings};
+use super::vertex::{self, ClipVertex, FixedFunctionVertex, ShadedBatch, Varyings, VertexBatch};
 use super::viewport::Viewport;
 
 /// The resolved state of one draw.
@@ -61,7 +61,9 @@ impl DrawState {
 /// Buffers reused from draw to draw.
 #[derive(Debug, Default)]
 pub struct Scratch {
-    shaded: Vec<ClipVertex>,
+    shaded: ShadedBatch,
+    /// Each shaded vertex's clip outcode ([`ClipPlanes::outcode`]).
+    outcodes: Vec<u32>,
     polygon: Vec<ClipVertex>,
     spare: Vec<ClipVertex>,
     pieces: setup::Pieces,
@@ -107,52 +109,65 @@ fn use_back_colors(pieces: &setup::Pieces, back: &mut setup::Pieces, flat: Optio
 
 /// Runs the stages of one draw up to set-up, handing the set-up primitives to `sink`,
 /// the rasterizer back end (made with [`DrawState::raster_state`]).
-pub fn run(
-    draw: &DrawState,
-    vertices: &[ObjectVertex],
-    scratch: &mut Scratch,
-    sink: &mut impl PrimitiveSink,
-) {
+///
+/// The vertex stage runs over the whole batch first; each vertex's outcode is then
+/// worked out once. A primitive whose vertices are all inside every plane goes to the
+/// viewport straight from the packed shaded vertices (clipping would hand it back
+/// unchanged); only one that crosses a plane is widened to [`ClipVertex`]es and clipped.
+pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink: &mut impl PrimitiveSink) {
     if !draw.has_effect() {
         return;
     }
-    let Scratch { shaded, polygon, spare, pieces, back_pieces, indices } = scratch;
+    let Scratch { shaded, outcodes, polygon, spare, pieces, back_pieces, indices } = scratch;
     vertex::run(&draw.vertex, vertices, shaded);
+    let shaded = &*shaded;
     let count = draw.varying_count;
     let two_sided = draw.vertex.lighting.as_ref().is_some_and(|l| l.two_sided);
     let planes = &draw.clip_planes;
-    let batch_needs_clipping = shaded.iter().any(|v| planes.outcode(v.position) != 0);
+    outcodes.clear();
+    outcodes.extend(shaded.positions.iter().map(|&p| planes.outcode(p)));
+    let batch_needs_clipping = outcodes.iter().any(|&code| code != 0);
+    let edge = |i: u32| vertices.edge_flag.get(i as usize);
+    let window = |i: u32, edge_flag: bool| {
+        let i = i as usize;
+        draw.viewport.to_window_parts(shaded.positions[i], shaded.varyings(i), edge_flag)
+    };
     // The line stipple counter: reset here (glBegin) and before each independent line,
     // running on through strips and loops (GL 2.1 §3.4.2).
     let mut stipple = raster::line::StippleCounter::default();
     assembly::assemble(draw.mode, shaded.len(), indices, |primitive| match primitive {
         Primitive::Point(i) => {
-            let v = &shaded[i as usize];
-            if planes.outcode(v.position) == 0 {
-                sink.point(&draw.viewport.to_window(v), true);
+            if outcodes[i as usize] == 0 {
+                sink.point(&window(i, edge(i)), true);
             }
         }
         Primitive::Line([a, b]) => {
-            let (a, b) = (&shaded[a as usize], &shaded[b as usize]);
-            if let Some([a2, b2]) = clip::clip_line(planes, a, b, count) {
-                let flat = draw.flat_shading.then_some(&b.varyings);
-                let (wa, wb) = (draw.viewport.to_window(&a2), draw.viewport.to_window(&b2));
+            let ends = if outcodes[a as usize] | outcodes[b as usize] == 0 {
+                Some([window(a, edge(a)), window(b, edge(b))])
+            } else {
+                let (ca, cb) =
+                    (shaded.clip_vertex(a as usize, edge(a)), shaded.clip_vertex(b as usize, edge(b)));
+                clip::clip_line(planes, &ca, &cb, count)
+                    .map(|[a2, b2]| [a2, b2].map(|v| draw.viewport.to_window(&v)))
+            };
+            if let Some([wa, wb]) = ends {
+                let flat = draw.flat_shading.then(|| shaded.full_varyings(b as usize));
                 if draw.mode == PrimitiveMode::Lines {
                     stipple.reset();
                 }
-                sink.line(&wa, &wb, flat, &mut stipple, true);
+                sink.line(&wa, &wb, flat.as_ref(), &mut stipple, true);
             }
         }
         Primitive::Polygon { vertices: ids, provoking, edge_flags } => {
             let setup = &draw.polygon;
             // Facing from the projected polygon when no vertex is behind the eye: a
             // polygon culled then is never clipped (the rule is set-up's, setup.rs).
-            let positions = ids.iter().map(|&i| shaded[i as usize].position);
+            let positions = ids.iter().map(|&i| shaded.positions[i as usize]);
             let projected = setup::projected_facing(setup, &draw.viewport, positions);
             if projected.is_some_and(|face| setup.culls(face)) {
                 return;
             }
-            let flat: Option<Varyings> = draw.flat_shading.then(|| shaded[provoking as usize].varyings);
+            let flat: Option<Varyings> = draw.flat_shading.then(|| shaded.full_varyings(provoking as usize));
             let quad = ids.len() == 4 && matches!(draw.mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
             let other_diagonal = quad && (batch_needs_clipping || setup.splits_quads_like_mesa_pipeline());
             // Each triangle is clipped on its own: colours stay planar over it, so the
@@ -162,11 +177,13 @@ pub fn run(
             // strips and fans, never a diagonal of the split.
             pieces.clear();
             for corners in triangles_of(ids, other_diagonal) {
+                let flag = |(i, polygon_edge): (u32, bool)| polygon_edge && (edge(i) || !edge_flags);
+                if corners.iter().all(|&(i, _)| outcodes[i as usize] == 0) {
+                    pieces.push(corners.map(|c| window(c.0, flag(c))));
+                    continue;
+                }
                 polygon.clear();
-                polygon.extend(corners.iter().map(|&(i, polygon_edge)| {
-                    let v = &shaded[i as usize];
-                    ClipVertex { edge_flag: polygon_edge && (v.edge_flag || !edge_flags), ..*v }
-                }));
+                polygon.extend(corners.map(|c| shaded.clip_vertex(c.0 as usize, flag(c))));
                 clip::clip_polygon(planes, polygon, spare, count);
                 if polygon.len() >= 3 {
                     pieces.push(polygon.iter().map(|v| draw.viewport.to_window(v)));

@@ -217,6 +217,12 @@ impl Lighting {
         self.surfaces.get(index as usize).unwrap_or(&self.surfaces[0])
     }
 
+    /// Whether [`shade`](Self::shade) reads the eye position: for a local viewer or a
+    /// positional light. Otherwise any position gives the same colours.
+    pub fn reads_eye_position(&self) -> bool {
+        self.local_viewer || self.lights().iter().any(|l| matches!(l.source, LightSource::Positional { .. }))
+    }
+
     /// The tracking of `[front, back]`.
     pub fn tracking(&self) -> [Tracked; 2] {
         self.tracking

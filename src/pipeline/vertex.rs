@@ -11,12 +11,25 @@
 //! knowing what they mean, so one interpolation loop serves every attribute; the order
 //! puts what most draws need first.
 //!
+//! The stage runs over a whole batch at once, structure of arrays in and out.
+//! [`VertexBatch`] holds the vertices of a draw one array per attribute, and an
+//! attribute that no vertex of the batch changed (the normal of a flat surface, the
+//! colour of an unlit mesh, seven of the eight texture units) is one value, not an array:
+//! `glVertex` appends only the position and the attributes that vary, and the stage works
+//! out a uniform attribute's contribution (an eye normal, a transformed texture
+//! coordinate) once. [`ShadedBatch`] holds the result: the clip positions, and per
+//! vertex only the leading varyings the draw's program writes (nine floats for Gouraud
+//! lighting, not the fifty of [`Varyings`]), packed; the later stages widen a vertex to
+//! a [`ClipVertex`] only when it has to be clipped.
+//!
 //! The fixed-function transform is a built-in program implementing [`VertexShader`], the
 //! trait user vertex programs will implement too (DESIGN.md, principle 5).
 
 use super::lighting::Lighting;
+use crate::state::current::CurrentState;
 use crate::state::enable::MAX_TEXTURE_UNITS;
 use glam::{Mat3, Mat4, Vec3, Vec4};
+use std::collections::TryReserveError;
 
 /// Where each attribute sits in [`Varyings`].
 pub mod slot {
@@ -49,6 +62,308 @@ pub fn use_back_colors(varyings: &mut Varyings) {
 /// The varyings of one vertex or fragment.
 pub type Varyings = [f32; MAX_VARYINGS];
 
+/// Exact equality for the batch's "same value as before" test: bit patterns, so that a
+/// uniform attribute is the very value every vertex would have carried (−0 is not 0).
+pub trait SameBits: Copy {
+    fn same_bits(&self, other: &Self) -> bool;
+}
+
+impl SameBits for f32 {
+    fn same_bits(&self, other: &Self) -> bool {
+        self.to_bits() == other.to_bits()
+    }
+}
+
+impl<const N: usize> SameBits for [f32; N] {
+    fn same_bits(&self, other: &Self) -> bool {
+        self.iter().zip(other).all(|(a, b)| a.to_bits() == b.to_bits())
+    }
+}
+
+impl SameBits for bool {
+    fn same_bits(&self, other: &Self) -> bool {
+        self == other
+    }
+}
+
+impl SameBits for u32 {
+    fn same_bits(&self, other: &Self) -> bool {
+        self == other
+    }
+}
+
+/// One attribute of a [`VertexBatch`]: one value for every vertex until a vertex differs
+/// from it, then one value per vertex.
+#[derive(Debug, Clone, Default)]
+pub struct Attribute<T> {
+    first: T,
+    per_vertex: Vec<T>,
+    varies: bool,
+}
+
+impl<T: SameBits> Attribute<T> {
+    /// Starts a batch whose vertices have `value` until told otherwise.
+    fn start(&mut self, value: T) {
+        self.first = value;
+        self.per_vertex.clear();
+        self.varies = false;
+    }
+
+    /// The vertices from the `count`-th on may have `value`: an attribute that was
+    /// uniform and differs from it becomes per-vertex, the `count` vertices so far
+    /// keeping the uniform value. Fails, changing nothing, when memory runs out.
+    #[inline]
+    fn may_become(&mut self, value: T, count: usize) -> Result<(), TryReserveError> {
+        if !self.varies && !value.same_bits(&self.first) {
+            if count == 0 {
+                // No vertex has the old value yet.
+                self.first = value;
+            } else {
+                self.per_vertex.try_reserve(count + 1)?;
+                self.per_vertex.resize(count, self.first);
+                self.varies = true;
+            }
+        }
+        Ok(())
+    }
+
+    /// The value of vertex `i`.
+    #[inline]
+    pub fn get(&self, i: usize) -> T {
+        if self.varies { self.per_vertex[i] } else { self.first }
+    }
+
+    /// The value of every vertex, if they share one.
+    #[inline]
+    pub fn uniform(&self) -> Option<T> {
+        (!self.varies).then_some(self.first)
+    }
+
+    pub fn varies(&self) -> bool {
+        self.varies
+    }
+}
+
+/// The vertices of one draw, one array per attribute (see the top of this file).
+#[derive(Debug, Clone, Default)]
+pub struct VertexBatch {
+    pub positions: Vec<Vec4>,
+    pub color: Attribute<[f32; 4]>,
+    pub secondary_color: Attribute<[f32; 4]>,
+    pub normal: Attribute<[f32; 3]>,
+    pub texcoords: [Attribute<[f32; 4]>; MAX_TEXTURE_UNITS],
+    pub fog_coord: Attribute<f32>,
+    pub edge_flag: Attribute<bool>,
+    /// The index of the material each vertex is lit with ([`ObjectVertex::material`]).
+    pub material: Attribute<u32>,
+    /// Whether any attribute varies: when none does, a vertex appends its position only.
+    any_varies: bool,
+}
+
+/// Which attribute a [`VertexBatch::may_change`] call is about, with its coming value.
+#[derive(Debug, Clone, Copy)]
+pub enum AttributeValue {
+    Color([f32; 4]),
+    SecondaryColor([f32; 4]),
+    Normal([f32; 3]),
+    TexCoord(usize, [f32; 4]),
+    FogCoord(f32),
+    EdgeFlag(bool),
+    Material(u32),
+}
+
+impl VertexBatch {
+    /// Empties the batch (keeping its memory) for vertices whose attributes are
+    /// `current`'s, with material 0, until [`may_change`](Self::may_change) says
+    /// otherwise.
+    pub fn start(&mut self, current: &CurrentState) {
+        self.positions.clear();
+        self.color.start(current.color);
+        self.secondary_color.start(current.secondary_color);
+        self.normal.start(current.normal);
+        for (t, &value) in self.texcoords.iter_mut().zip(&current.texcoords) {
+            t.start(value);
+        }
+        self.fog_coord.start(current.fog_coord);
+        self.edge_flag.start(current.edge_flag);
+        self.material.start(0);
+        self.any_varies = false;
+    }
+
+    pub fn len(&self) -> usize {
+        self.positions.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.positions.is_empty()
+    }
+
+    /// The vertices from the next one on may carry `value`: call before the current
+    /// attribute changes. Fails, changing nothing, when memory runs out.
+    #[inline]
+    pub fn may_change(&mut self, value: AttributeValue) -> Result<(), TryReserveError> {
+        let n = self.positions.len();
+        let varies = match value {
+            AttributeValue::Color(c) => self.color.may_become(c, n).map(|_| self.color.varies),
+            AttributeValue::SecondaryColor(c) => {
+                self.secondary_color.may_become(c, n).map(|_| self.secondary_color.varies)
+            }
+            AttributeValue::Normal(v) => self.normal.may_become(v, n).map(|_| self.normal.varies),
+            AttributeValue::TexCoord(unit, t) => {
+                self.texcoords[unit].may_become(t, n).map(|_| self.texcoords[unit].varies)
+            }
+            AttributeValue::FogCoord(f) => self.fog_coord.may_become(f, n).map(|_| self.fog_coord.varies),
+            AttributeValue::EdgeFlag(e) => self.edge_flag.may_become(e, n).map(|_| self.edge_flag.varies),
+            AttributeValue::Material(m) => self.material.may_become(m, n).map(|_| self.material.varies),
+        }?;
+        // Once per-vertex, an attribute stays so until the batch starts again.
+        self.any_varies |= varies;
+        Ok(())
+    }
+
+    /// Appends a vertex at `position` with the attributes `current` and `material`: the
+    /// varying attributes take their value from them, the uniform ones already have it
+    /// (the caller announced every change with `may_change`). Fails, changing nothing,
+    /// when memory runs out.
+    #[inline]
+    pub fn push(
+        &mut self,
+        position: Vec4,
+        current: &CurrentState,
+        material: u32,
+    ) -> Result<(), TryReserveError> {
+        self.positions.try_reserve(1)?;
+        if self.any_varies {
+            self.push_varying(current, material)?;
+        }
+        self.positions.push(position);
+        Ok(())
+    }
+
+    fn push_varying(&mut self, c: &CurrentState, material: u32) -> Result<(), TryReserveError> {
+        fn reserve<T: SameBits>(a: &mut Attribute<T>) -> Result<(), TryReserveError> {
+            if a.varies { a.per_vertex.try_reserve(1) } else { Ok(()) }
+        }
+        fn push<T: SameBits>(a: &mut Attribute<T>, value: T) {
+            if a.varies {
+                a.per_vertex.push(value);
+            }
+        }
+        reserve(&mut self.color)?;
+        reserve(&mut self.secondary_color)?;
+        reserve(&mut self.normal)?;
+        for t in &mut self.texcoords {
+            reserve(t)?;
+        }
+        reserve(&mut self.fog_coord)?;
+        reserve(&mut self.edge_flag)?;
+        reserve(&mut self.material)?;
+        push(&mut self.color, c.color);
+        push(&mut self.secondary_color, c.secondary_color);
+        push(&mut self.normal, c.normal);
+        for (t, &value) in self.texcoords.iter_mut().zip(&c.texcoords) {
+            push(t, value);
+        }
+        push(&mut self.fog_coord, c.fog_coord);
+        push(&mut self.edge_flag, c.edge_flag);
+        push(&mut self.material, material);
+        Ok(())
+    }
+
+    /// Vertex `i` with all its attributes (for per-vertex programs and tests).
+    pub fn vertex(&self, i: usize) -> ObjectVertex {
+        ObjectVertex {
+            position: self.positions[i],
+            color: self.color.get(i),
+            secondary_color: self.secondary_color.get(i),
+            normal: self.normal.get(i),
+            texcoords: std::array::from_fn(|u| self.texcoords[u].get(i)),
+            fog_coord: self.fog_coord.get(i),
+            edge_flag: self.edge_flag.get(i),
+            material: self.material.get(i),
+        }
+    }
+
+    /// A batch of `vertices` (every attribute per vertex where they differ), built as
+    /// immediate mode builds one.
+    pub fn from_vertices(vertices: &[ObjectVertex]) -> Self {
+        let mut batch = VertexBatch::default();
+        let current = |v: &ObjectVertex| CurrentState {
+            color: v.color,
+            secondary_color: v.secondary_color,
+            texcoords: v.texcoords,
+            normal: v.normal,
+            fog_coord: v.fog_coord,
+            edge_flag: v.edge_flag,
+            ..CurrentState::default()
+        };
+        batch.start(&vertices.first().map(current).unwrap_or_default());
+        for v in vertices {
+            use AttributeValue::*;
+            let changes = [Color(v.color), SecondaryColor(v.secondary_color), Normal(v.normal)];
+            let more = [FogCoord(v.fog_coord), EdgeFlag(v.edge_flag), Material(v.material)];
+            let units = v.texcoords.iter().enumerate().map(|(unit, &t)| TexCoord(unit, t));
+            for change in changes.into_iter().chain(more).chain(units) {
+                batch.may_change(change).expect("test batches fit in memory");
+            }
+            batch.push(v.position, &current(v), v.material).expect("test batches fit in memory");
+        }
+        batch
+    }
+}
+
+/// The vertex stage's output for a batch: clip positions, and each vertex's first
+/// `stride` varyings packed one vertex after the other (the rest are 0).
+#[derive(Debug, Clone, Default)]
+pub struct ShadedBatch {
+    pub positions: Vec<Vec4>,
+    pub varyings: Vec<f32>,
+    pub stride: usize,
+}
+
+impl ShadedBatch {
+    /// Empties the batch for `count` vertices of `stride` varyings, all 0.
+    pub fn reset(&mut self, count: usize, stride: usize) {
+        self.positions.clear();
+        self.varyings.clear();
+        self.varyings.resize(count * stride, 0.0);
+        self.stride = stride;
+    }
+
+    pub fn len(&self) -> usize {
+        self.positions.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.positions.is_empty()
+    }
+
+    /// The leading varyings of vertex `i`.
+    #[inline]
+    pub fn varyings(&self, i: usize) -> &[f32] {
+        &self.varyings[i * self.stride..][..self.stride]
+    }
+
+    #[inline]
+    pub fn varyings_mut(&mut self, i: usize) -> &mut [f32] {
+        &mut self.varyings[i * self.stride..][..self.stride]
+    }
+
+    /// Vertex `i`'s varyings, widened to the full array.
+    #[inline]
+    pub fn full_varyings(&self, i: usize) -> Varyings {
+        let mut varyings = [0.0; MAX_VARYINGS];
+        varyings[..self.stride].copy_from_slice(self.varyings(i));
+        varyings
+    }
+
+    /// Vertex `i` as a [`ClipVertex`] with `edge_flag`.
+    #[inline]
+    pub fn clip_vertex(&self, i: usize, edge_flag: bool) -> ClipVertex {
+        ClipVertex { position: self.positions[i], varyings: self.full_varyings(i), edge_flag }
+    }
+}
+
 /// A vertex as the application specified it (immediate mode, or fetched from arrays).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ObjectVertex {
@@ -75,7 +390,22 @@ pub struct ClipVertex {
 
 /// A vertex program: what the vertex stage runs for each vertex.
 pub trait VertexShader {
+    /// How many leading varyings the program writes (the others stay 0).
+    fn varyings_written(&self) -> usize;
+
     fn shade(&self, input: &ObjectVertex) -> ClipVertex;
+
+    /// Runs the program over a whole batch into `output` (reused across draws): by
+    /// default vertex by vertex. A program that overrides it must give the same result.
+    fn shade_batch(&self, input: &VertexBatch, output: &mut ShadedBatch) {
+        let stride = self.varyings_written();
+        output.reset(input.len(), stride);
+        for i in 0..input.len() {
+            let v = self.shade(&input.vertex(i));
+            output.positions.push(v.position);
+            output.varyings_mut(i).copy_from_slice(&v.varyings[..stride]);
+        }
+    }
 }
 
 /// How eye-space normals are brought back to unit length (GL 2.1 §2.11.3).
@@ -176,7 +506,100 @@ impl FixedFunctionVertex {
     }
 }
 
+impl FixedFunctionVertex {
+    /// [`light`](Self::light) over a batch: the eye normal and the surface worked out
+    /// once when every vertex shares them, the eye position only when the lighting reads
+    /// it. Each vertex's colours are those `light` gives it, bit for bit.
+    fn light_batch(&self, lighting: &Lighting, input: &VertexBatch, out: &mut ShadedBatch) {
+        let uniform_normal = input.normal.uniform().map(|n| self.eye_normal(n));
+        let uniform_surface = input.material.uniform().map(|m| lighting.surface(m));
+        let reads_eye = lighting.reads_eye_position();
+        for (i, &p) in input.positions.iter().enumerate() {
+            // W stands for an eye position the equation does not read.
+            let eye = if reads_eye { self.modelview * p } else { Vec4::W };
+            let normal = uniform_normal.unwrap_or_else(|| self.eye_normal(input.normal.get(i)));
+            let surface = uniform_surface.unwrap_or_else(|| lighting.surface(input.material.get(i)));
+            let color = input.color.get(i);
+            let varyings = out.varyings_mut(i);
+            let front = lighting.shade(eye, normal, &surface.front, color);
+            varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&front.primary);
+            varyings[slot::SECONDARY_COLOR..slot::SECONDARY_COLOR + 4].copy_from_slice(&front.secondary);
+            if lighting.two_sided {
+                let back = lighting.shade(eye, -normal, &surface.back, color);
+                varyings[slot::BACK_COLOR..slot::BACK_COLOR + 4].copy_from_slice(&back.primary);
+                varyings[slot::BACK_SECONDARY_COLOR..][..4].copy_from_slice(&back.secondary);
+            }
+        }
+    }
+}
+
 impl VertexShader for FixedFunctionVertex {
+    fn varyings_written(&self) -> usize {
+        let mut n = slot::FOG + 1;
+        if self.lighting.as_ref().is_some_and(|l| l.two_sided) {
+            n = n.max(slot::BACK_SECONDARY_COLOR + 4);
+        }
+        if self.eye_varyings {
+            n = n.max(slot::EYE_NORMAL + 3);
+        }
+        if self.texture_units_used > 0 {
+            n = n.max(slot::TEXCOORD0 + 4 * self.texture_units_used);
+        }
+        if self.point_attenuation.is_some() {
+            n = MAX_VARYINGS;
+        }
+        n
+    }
+
+    /// The batch form of [`shade`](Self::shade), attribute by attribute: a uniform
+    /// attribute's contribution is worked out once; the arithmetic per vertex is
+    /// `shade`'s, so the varyings are the same bit for bit.
+    fn shade_batch(&self, input: &VertexBatch, out: &mut ShadedBatch) {
+        out.reset(input.len(), self.varyings_written());
+        out.positions.extend(input.positions.iter().map(|&p| self.modelview_projection * p));
+        if let Some(lighting) = &self.lighting {
+            self.light_batch(lighting, input, out);
+        } else {
+            for i in 0..input.len() {
+                let varyings = out.varyings_mut(i);
+                varyings[slot::COLOR..slot::COLOR + 4].copy_from_slice(&input.color.get(i));
+                varyings[slot::SECONDARY_COLOR..slot::SECONDARY_COLOR + 4]
+                    .copy_from_slice(&input.secondary_color.get(i));
+            }
+        }
+        if self.eye_varyings {
+            let uniform_normal = input.normal.uniform().map(|n| self.eye_normal(n));
+            for (i, &p) in input.positions.iter().enumerate() {
+                let eye = self.modelview * p;
+                let eye = if eye.w != 0.0 { eye.truncate() / eye.w } else { eye.truncate() };
+                let normal = uniform_normal.unwrap_or_else(|| self.eye_normal(input.normal.get(i)));
+                let varyings = out.varyings_mut(i);
+                varyings[slot::EYE_POSITION..slot::EYE_POSITION + 3].copy_from_slice(&eye.to_array());
+                varyings[slot::EYE_NORMAL..slot::EYE_NORMAL + 3].copy_from_slice(&normal.to_array());
+            }
+        }
+        for (i, &p) in input.positions.iter().enumerate() {
+            out.varyings_mut(i)[slot::FOG] = match self.fog_depth_row {
+                Some(row) => row.dot(p).abs(),
+                None => input.fog_coord.get(i),
+            };
+        }
+        for unit in 0..self.texture_units_used {
+            let matrix = self.texture_matrices[unit];
+            let coords = &input.texcoords[unit];
+            let uniform = coords.uniform().map(|t| matrix * Vec4::from_array(t));
+            for i in 0..input.len() {
+                let tc = uniform.unwrap_or_else(|| matrix * Vec4::from_array(coords.get(i)));
+                out.varyings_mut(i)[slot::TEXCOORD0 + 4 * unit..][..4].copy_from_slice(&tc.to_array());
+            }
+        }
+        if let Some(attenuation) = &self.point_attenuation {
+            for (i, &p) in input.positions.iter().enumerate() {
+                out.varyings_mut(i)[slot::POINT_SIZE] = attenuation.derived_size(p);
+            }
+        }
+    }
+
     fn shade(&self, v: &ObjectVertex) -> ClipVertex {
         let mut varyings = [0.0; MAX_VARYINGS];
         if let Some(lighting) = &self.lighting {
@@ -208,9 +631,8 @@ impl VertexShader for FixedFunctionVertex {
 }
 
 /// Runs `shader` over `input`, writing into `output` (reused across draws).
-pub fn run(shader: &impl VertexShader, input: &[ObjectVertex], output: &mut Vec<ClipVertex>) {
-    output.clear();
-    output.extend(input.iter().map(|v| shader.shade(v)));
+pub fn run(shader: &impl VertexShader, input: &VertexBatch, output: &mut ShadedBatch) {
+    shader.shade_batch(input, output);
 }
 
 #[cfg(test)]
@@ -313,6 +735,104 @@ mod tests {
         assert_eq!(varyings[slot::BACK_COLOR..slot::BACK_COLOR + 4], [0.0, 1.0, 0.0, 0.5]);
         use_back_colors(&mut varyings);
         assert_eq!(varyings[slot::COLOR..slot::COLOR + 8], [0.0, 1.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0]);
+    }
+
+    fn object_vertex(i: usize) -> ObjectVertex {
+        let f = i as f32;
+        ObjectVertex {
+            position: Vec4::new(0.3 * f - 1.0, (0.7 * f).sin(), -2.0 - 0.1 * f, 1.0 + 0.01 * f),
+            color: [0.1 * f % 1.0, 0.5, 0.25 * f % 1.0, 0.75],
+            secondary_color: [0.0, 0.2, 0.4, 1.0],
+            normal: [(0.3 * f).cos(), (0.3 * f).sin(), 0.5],
+            texcoords: [[0.5 * f, 1.0 - f, 0.25, 1.0]; MAX_TEXTURE_UNITS],
+            fog_coord: 0.5 * f,
+            edge_flag: i % 3 != 1,
+            material: (i % 2) as u32,
+        }
+    }
+
+    #[test]
+    fn a_batch_keeps_unchanged_attributes_uniform() {
+        let mut vertices: Vec<ObjectVertex> = (0..5).map(object_vertex).collect();
+        for v in &mut vertices {
+            v.color = [0.5; 4];
+        }
+        vertices[3].normal = [-0.0, 0.0, 1.0];
+        let batch = VertexBatch::from_vertices(&vertices);
+        assert_eq!(batch.color.uniform(), Some([0.5; 4]));
+        assert!(batch.normal.varies() && batch.edge_flag.varies());
+        for (i, v) in vertices.iter().enumerate() {
+            assert_eq!(batch.vertex(i), *v);
+        }
+        // −0 differs from 0: the batch compares bits.
+        let mut zeros = [object_vertex(0); 2];
+        zeros[1].fog_coord = -zeros[0].fog_coord;
+        assert!(VertexBatch::from_vertices(&zeros).fog_coord.varies());
+    }
+
+    /// Every vertex of the batch path equals the per-vertex path, bit for bit.
+    fn assert_batch_matches(stage: &FixedFunctionVertex, vertices: &[ObjectVertex]) {
+        let batch = VertexBatch::from_vertices(vertices);
+        let mut out = ShadedBatch::default();
+        stage.shade_batch(&batch, &mut out);
+        assert_eq!(out.len(), vertices.len());
+        for (i, v) in vertices.iter().enumerate() {
+            let expected = stage.shade(v);
+            assert_eq!(
+                out.positions[i].to_array().map(f32::to_bits),
+                expected.position.to_array().map(f32::to_bits)
+            );
+            assert_eq!(
+                out.full_varyings(i).map(f32::to_bits),
+                expected.varyings.map(f32::to_bits),
+                "vertex {i}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_batch_path_shades_as_the_vertex_path_bit_for_bit() {
+        use crate::state::lighting::{ColorMaterialMode, Light, LightModel, Material, Tracked};
+        let modelview = Mat4::from_translation(Vec3::new(0.5, -1.0, -3.0)) * Mat4::from_rotation_x(0.4);
+        let base = FixedFunctionVertex {
+            modelview_projection: crate::transform::frustum_f32(-0.5, 0.5, -0.4, 0.4, 0.5, 20.0) * modelview,
+            texture_units_used: 2,
+            fog_depth_row: Some(modelview.row(2)),
+            ..stage(modelview, NormalScaling::Normalize)
+        };
+        let sun = Light { position: Vec4::new(1.0, 1.0, 2.0, 0.0), ..Light::initial(0) };
+        let lamp = Light {
+            position: Vec4::new(0.0, 2.0, 0.0, 1.0),
+            attenuation: [1.0, 0.1, 0.01],
+            spot_cutoff: 60.0,
+            spot_direction: Vec3::new(0.0, -1.0, -0.5),
+            ..Light::initial(1)
+        };
+        let shiny = Material { specular: [0.5; 4], shininess: 32.0, ..Material::default() };
+        let dull = Material { diffuse: [0.2, 0.9, 0.3, 0.5], ..Material::default() };
+        let materials = [[shiny, dull], [dull, shiny]];
+        let two_sided = LightModel { two_side: true, local_viewer: true, ..LightModel::default() };
+        let tracked = [ColorMaterialMode::AmbientAndDiffuse.tracked(), Tracked::default()];
+        let lightings = [
+            Lighting::new([sun], &LightModel::default(), [Tracked::default(); 2], &materials[..1]),
+            Lighting::new([sun, lamp], &two_sided, tracked, &materials),
+        ];
+        let mut vertices: Vec<ObjectVertex> = (0..12).map(object_vertex).collect();
+        let uniform: Vec<ObjectVertex> =
+            vertices.iter().map(|v| ObjectVertex { normal: [0.0, 0.6, 0.8], material: 0, ..*v }).collect();
+        assert_batch_matches(&base, &vertices);
+        assert_batch_matches(&FixedFunctionVertex { eye_varyings: true, ..base.clone() }, &vertices);
+        for lighting in lightings {
+            let lit = FixedFunctionVertex { lighting: Some(lighting), ..base.clone() };
+            assert_batch_matches(&lit, &vertices);
+            assert_batch_matches(&lit, &uniform);
+        }
+        let attenuation =
+            PointAttenuation { modelview, size: 8.0, coefficients: [1.0, 0.5, 0.1], min: 1.0, max: 32.0 };
+        vertices.truncate(1);
+        let points =
+            FixedFunctionVertex { point_attenuation: Some(attenuation), fog_depth_row: None, ..base };
+        assert_batch_matches(&points, &vertices);
     }
 
     #[test]

@@ -5,7 +5,7 @@
 //! A window vertex keeps 1/w_clip: the rasterizer needs it to interpolate varyings
 //! perspective-correctly (§3.5.1, equation 3.9).
 
-use super::vertex::{ClipVertex, Varyings};
+use super::vertex::{ClipVertex, MAX_VARYINGS, Varyings};
 use glam::Vec4;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,17 +34,27 @@ impl Viewport {
     /// x_w = (p_x + 1) w/2 + x, y_w = (p_y + 1) h/2 + y, z_w = p_z (f − n)/2 + (n + f)/2.
     /// The clipper guarantees w > 0 for every vertex it passes on.
     pub fn to_window(&self, v: &ClipVertex) -> WindowVertex {
-        let inv_w = 1.0 / v.position.w;
-        let ndc = v.position.truncate() * inv_w;
+        self.to_window_parts(v.position, &v.varyings, v.edge_flag)
+    }
+
+    /// [`to_window`](Self::to_window) of the vertex at clip `position` whose leading
+    /// varyings are `varyings` (the rest 0), straight from the vertex stage's packed
+    /// output.
+    #[inline]
+    pub fn to_window_parts(&self, position: Vec4, varyings: &[f32], edge_flag: bool) -> WindowVertex {
+        let inv_w = 1.0 / position.w;
+        let ndc = position.truncate() * inv_w;
         let [x, y] = self.ndc_to_window_xy(ndc.x, ndc.y);
-        WindowVertex {
+        let mut window = WindowVertex {
             x,
             y,
             z: ndc.z * 0.5 * (self.far - self.near) + 0.5 * (self.near + self.far),
             inv_w,
-            varyings: v.varyings,
-            edge_flag: v.edge_flag,
-        }
+            varyings: [0.0; MAX_VARYINGS],
+            edge_flag,
+        };
+        window.varyings[..varyings.len()].copy_from_slice(varyings);
+        window
     }
 
     /// The window x and y of a clip-space position (w ≠ 0), exactly as
@@ -62,7 +72,6 @@ impl Viewport {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pipeline::vertex::MAX_VARYINGS;
 
     #[test]
     fn maps_ndc_corners_to_the_viewport_and_depth_range() {
