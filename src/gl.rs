@@ -21,6 +21,7 @@ pub mod types {
     pub use crate::types::*;
 }
 
+#[inline]
 fn current<R: Default>(f: impl FnOnce(&mut crate::Gl) -> R) -> R {
     with_current(f).unwrap_or_default()
 }
@@ -259,9 +260,11 @@ macro_rules! components {
     ($($ty:ty: |$c:ident| $normalized:expr;)*) => {
         $(
             impl Component for $ty {
+                #[inline]
                 fn plain(self) -> GLfloat {
                     self as GLfloat
                 }
+                #[inline]
                 fn normalized(self) -> GLfloat {
                     let $c = self;
                     $normalized
@@ -293,46 +296,55 @@ unsafe fn array<T: Copy, const N: usize>(ptr: *const T) -> Option<[T; N]> {
 }
 
 /// Pads `v` into four components, taking the missing ones from `defaults`.
+#[inline]
 fn pad<const N: usize>(v: [GLfloat; N], defaults: [GLfloat; 4]) -> [GLfloat; 4] {
     let mut out = defaults;
     out[..N].copy_from_slice(&v);
     out
 }
 
+#[inline]
 fn vertex<T: Component, const N: usize>(gl: &mut crate::Gl, v: [T; N]) {
     let [x, y, z, w] = pad(v.map(T::plain), [0.0, 0.0, 0.0, 1.0]);
     gl.vertex4f(x, y, z, w)
 }
 
+#[inline]
 fn color<T: Component, const N: usize>(gl: &mut crate::Gl, v: [T; N]) {
     let [r, g, b, a] = pad(v.map(T::normalized), [0.0, 0.0, 0.0, 1.0]);
     gl.color4f(r, g, b, a)
 }
 
+#[inline]
 fn secondary_color<T: Component>(gl: &mut crate::Gl, v: [T; 3]) {
     let [r, g, b] = v.map(T::normalized);
     gl.secondary_color3f(r, g, b)
 }
 
+#[inline]
 fn normal<T: Component>(gl: &mut crate::Gl, v: [T; 3]) {
     let [x, y, z] = v.map(T::normalized);
     gl.normal3f(x, y, z)
 }
 
+#[inline]
 fn tex_coord<T: Component, const N: usize>(gl: &mut crate::Gl, v: [T; N]) {
     let [s, t, r, q] = pad(v.map(T::plain), [0.0, 0.0, 0.0, 1.0]);
     gl.tex_coord4f(s, t, r, q)
 }
 
+#[inline]
 fn multi_tex_coord<T: Component, const N: usize>(gl: &mut crate::Gl, target: GLenum, v: [T; N]) {
     let [s, t, r, q] = pad(v.map(T::plain), [0.0, 0.0, 0.0, 1.0]);
     gl.multi_tex_coord4f(target, s, t, r, q)
 }
 
+#[inline]
 fn fog_coord<T: Component>(gl: &mut crate::Gl, [coord]: [T; 1]) {
     gl.fog_coordf(coord.plain())
 }
 
+#[inline]
 fn index<T: Component>(gl: &mut crate::Gl, [c]: [T; 1]) {
     gl.indexf(c.plain())
 }

@@ -58,27 +58,34 @@ impl<T> ZeroValue for Option<T> {
 /// Runs the body of the export `name`; a panic becomes `R::zero()`, a message on standard
 /// error and `GL_OUT_OF_MEMORY` on the calling thread's current context. Every export
 /// goes through here (the `exports!` macro writes the call).
+#[inline]
 pub fn boundary<R: ZeroValue>(name: &'static str, body: impl FnOnce() -> R) -> R {
     match catch_unwind(AssertUnwindSafe(body)) {
         Ok(value) => value,
-        Err(payload) => {
-            let message = payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "(no message)".to_string());
-            eprintln!("minigl: internal error in {name}: {message}");
-            // Recording may itself fail (no current context, or the context is busy):
-            // the zero value is then the only report, besides the message above.
-            let _ = catch_unwind(|| {
-                if let Some(context) = minigl::Context::current() {
-                    let error = minigl::GlError::out_of_memory(name, format!("internal error: {message}"));
-                    let _ = context.record_error(error);
-                }
-            });
-            R::zero()
-        }
+        Err(payload) => report_panic(name, payload),
     }
+}
+
+/// The panicking side of [`boundary`], kept out of line so the calls that do not panic
+/// stay small.
+#[cold]
+#[inline(never)]
+fn report_panic<R: ZeroValue>(name: &'static str, payload: Box<dyn std::any::Any + Send>) -> R {
+    let message = payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".to_string());
+    eprintln!("minigl: internal error in {name}: {message}");
+    // Recording may itself fail (no current context, or the context is busy):
+    // the zero value is then the only report, besides the message above.
+    let _ = catch_unwind(|| {
+        if let Some(context) = minigl::Context::current() {
+            let error = minigl::GlError::out_of_memory(name, format!("internal error: {message}"));
+            let _ = context.record_error(error);
+        }
+    });
+    R::zero()
 }
 
 /// One row of a name → function table that `OSMesaGetProcAddress` searches.

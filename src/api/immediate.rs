@@ -96,12 +96,17 @@ impl Gl {
         if self.begin_mode.is_none() {
             return;
         }
-        let material = self.batch_material();
-        let batch = &mut self.immediate_vertices;
-        let pushed = batch
-            .may_change(AttributeValue::Material(material))
-            .and_then(|()| batch.push(Vec4::new(x, y, z, w), &self.state.current, material));
-        if pushed.is_err() {
+        // A new material table entry only for the first vertex or after a glMaterial
+        // (what batch_material appends on); otherwise the last vertex's index holds.
+        if self.material_changed || self.immediate_materials.is_empty() {
+            let material = self.batch_material();
+            if self.immediate_vertices.may_change(AttributeValue::Material(material)).is_err() {
+                return self
+                    .errors
+                    .record(GlError::out_of_memory("glVertex", "the vertex batch cannot grow"));
+            }
+        }
+        if self.immediate_vertices.push(Vec4::new(x, y, z, w), &self.state.current).is_err() {
             self.errors.record(GlError::out_of_memory("glVertex", "the vertex batch cannot grow"));
         }
     }

@@ -109,20 +109,24 @@ impl<T: SameBits> Attribute<T> {
         self.varies = false;
     }
 
-    /// The vertices from the `count`-th on may have `value`: an attribute that was
-    /// uniform and differs from it becomes per-vertex, the `count` vertices so far
-    /// keeping the uniform value. Fails, changing nothing, when memory runs out.
+    /// Whether a vertex with `value` needs no change: the attribute varies already, or
+    /// `value` is its uniform value.
     #[inline]
-    fn may_become(&mut self, value: T, count: usize) -> Result<(), TryReserveError> {
-        if !self.varies && !value.same_bits(&self.first) {
-            if count == 0 {
-                // No vertex has the old value yet.
-                self.first = value;
-            } else {
-                self.per_vertex.try_reserve(count + 1)?;
-                self.per_vertex.resize(count, self.first);
-                self.varies = true;
-            }
+    fn keeps(&self, value: &T) -> bool {
+        self.varies || value.same_bits(&self.first)
+    }
+
+    /// The vertices from the `count`-th on have `value`, which differs from the uniform
+    /// value: with no vertex yet it becomes the uniform value, else the attribute
+    /// becomes per-vertex, the `count` vertices so far keeping the uniform value. Fails,
+    /// changing nothing, when memory runs out.
+    fn become_(&mut self, value: T, count: usize) -> Result<(), TryReserveError> {
+        if count == 0 {
+            self.first = value;
+        } else {
+            self.per_vertex.try_reserve(count + 1)?;
+            self.per_vertex.resize(count, self.first);
+            self.varies = true;
         }
         Ok(())
     }
@@ -156,8 +160,30 @@ pub struct VertexBatch {
     pub edge_flag: Attribute<bool>,
     /// The index of the material each vertex is lit with ([`ObjectVertex::material`]).
     pub material: Attribute<u32>,
-    /// Whether any attribute varies: when none does, a vertex appends its position only.
-    any_varies: bool,
+    /// The material index of the next vertex.
+    next_material: u32,
+    /// One bit per attribute that varies (the `AttributeValue::bit`s): a vertex appends
+    /// to these arrays only, and to none but the positions' while it is 0.
+    varying: u16,
+}
+
+/// The two passes of [`VertexBatch::push_varying`].
+#[derive(Clone, Copy)]
+enum Pass {
+    Reserve,
+    Push,
+}
+
+impl Pass {
+    fn run<T: SameBits>(self, a: &mut Attribute<T>, value: T) -> Result<(), TryReserveError> {
+        match self {
+            Pass::Reserve => a.per_vertex.try_reserve(1),
+            Pass::Push => {
+                a.per_vertex.push(value);
+                Ok(())
+            }
+        }
+    }
 }
 
 /// Which attribute a [`VertexBatch::may_change`] call is about, with its coming value.
@@ -170,6 +196,24 @@ pub enum AttributeValue {
     FogCoord(f32),
     EdgeFlag(bool),
     Material(u32),
+}
+
+/// [`AttributeValue::Normal`]'s bit.
+const NORMAL_BIT: u16 = 1 << 2;
+
+impl AttributeValue {
+    /// The attribute's bit in [`VertexBatch::varying`]: texture unit u is bit 6 + u.
+    fn bit(&self) -> u16 {
+        match *self {
+            AttributeValue::Color(_) => 1,
+            AttributeValue::SecondaryColor(_) => 1 << 1,
+            AttributeValue::Normal(_) => NORMAL_BIT,
+            AttributeValue::FogCoord(_) => 1 << 3,
+            AttributeValue::EdgeFlag(_) => 1 << 4,
+            AttributeValue::Material(_) => 1 << 5,
+            AttributeValue::TexCoord(unit, _) => 1 << (6 + unit),
+        }
+    }
 }
 
 impl VertexBatch {
@@ -187,7 +231,8 @@ impl VertexBatch {
         self.fog_coord.start(current.fog_coord);
         self.edge_flag.start(current.edge_flag);
         self.material.start(0);
-        self.any_varies = false;
+        self.next_material = 0;
+        self.varying = 0;
     }
 
     pub fn len(&self) -> usize {
@@ -199,74 +244,88 @@ impl VertexBatch {
     }
 
     /// The vertices from the next one on may carry `value`: call before the current
-    /// attribute changes. Fails, changing nothing, when memory runs out.
+    /// attribute changes. Fails, changing nothing, when memory runs out. Inline and
+    /// cheap while nothing changes: the attribute varies already, or keeps its value.
     #[inline]
     pub fn may_change(&mut self, value: AttributeValue) -> Result<(), TryReserveError> {
+        use AttributeValue::*;
+        if let Material(m) = value {
+            self.next_material = m;
+        }
+        let kept = match &value {
+            Color(c) => self.color.keeps(c),
+            SecondaryColor(c) => self.secondary_color.keeps(c),
+            Normal(n) => self.normal.keeps(n),
+            TexCoord(unit, t) => self.texcoords[*unit].keeps(t),
+            FogCoord(f) => self.fog_coord.keeps(f),
+            EdgeFlag(e) => self.edge_flag.keeps(e),
+            Material(m) => self.material.keeps(m),
+        };
+        if kept { Ok(()) } else { self.change(value) }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn change(&mut self, value: AttributeValue) -> Result<(), TryReserveError> {
+        use AttributeValue::*;
         let n = self.positions.len();
-        let varies = match value {
-            AttributeValue::Color(c) => self.color.may_become(c, n).map(|_| self.color.varies),
-            AttributeValue::SecondaryColor(c) => {
-                self.secondary_color.may_become(c, n).map(|_| self.secondary_color.varies)
-            }
-            AttributeValue::Normal(v) => self.normal.may_become(v, n).map(|_| self.normal.varies),
-            AttributeValue::TexCoord(unit, t) => {
-                self.texcoords[unit].may_become(t, n).map(|_| self.texcoords[unit].varies)
-            }
-            AttributeValue::FogCoord(f) => self.fog_coord.may_become(f, n).map(|_| self.fog_coord.varies),
-            AttributeValue::EdgeFlag(e) => self.edge_flag.may_become(e, n).map(|_| self.edge_flag.varies),
-            AttributeValue::Material(m) => self.material.may_become(m, n).map(|_| self.material.varies),
-        }?;
-        // Once per-vertex, an attribute stays so until the batch starts again.
-        self.any_varies |= varies;
+        match value {
+            Color(c) => self.color.become_(c, n)?,
+            SecondaryColor(c) => self.secondary_color.become_(c, n)?,
+            Normal(v) => self.normal.become_(v, n)?,
+            TexCoord(unit, t) => self.texcoords[unit].become_(t, n)?,
+            FogCoord(f) => self.fog_coord.become_(f, n)?,
+            EdgeFlag(e) => self.edge_flag.become_(e, n)?,
+            Material(m) => self.material.become_(m, n)?,
+        }
+        if n > 0 {
+            self.varying |= value.bit();
+        }
         Ok(())
     }
 
-    /// Appends a vertex at `position` with the attributes `current` and `material`: the
-    /// varying attributes take their value from them, the uniform ones already have it
-    /// (the caller announced every change with `may_change`). Fails, changing nothing,
-    /// when memory runs out.
+    /// Appends a vertex at `position` with the attributes `current` (and the material
+    /// of the last `may_change`): the varying attributes take their value from it, the
+    /// uniform ones already have it (the caller announced every change with
+    /// `may_change`). Fails, changing nothing, when memory runs out.
     #[inline]
-    pub fn push(
-        &mut self,
-        position: Vec4,
-        current: &CurrentState,
-        material: u32,
-    ) -> Result<(), TryReserveError> {
+    pub fn push(&mut self, position: Vec4, current: &CurrentState) -> Result<(), TryReserveError> {
         self.positions.try_reserve(1)?;
-        if self.any_varies {
-            self.push_varying(current, material)?;
+        match self.varying {
+            0 => {}
+            // The common case of lit meshes: only the normal varies.
+            NORMAL_BIT => {
+                self.normal.per_vertex.try_reserve(1)?;
+                self.normal.per_vertex.push(current.normal);
+            }
+            _ => self.push_varying(current)?,
         }
         self.positions.push(position);
         Ok(())
     }
 
-    fn push_varying(&mut self, c: &CurrentState, material: u32) -> Result<(), TryReserveError> {
-        fn reserve<T: SameBits>(a: &mut Attribute<T>) -> Result<(), TryReserveError> {
-            if a.varies { a.per_vertex.try_reserve(1) } else { Ok(()) }
-        }
-        fn push<T: SameBits>(a: &mut Attribute<T>, value: T) {
-            if a.varies {
-                a.per_vertex.push(value);
+    /// Appends the varying attributes' values: room for all of them first, so that a
+    /// failure appends none.
+    fn push_varying(&mut self, c: &CurrentState) -> Result<(), TryReserveError> {
+        for pass in [Pass::Reserve, Pass::Push] {
+            let mut bits = self.varying;
+            while bits != 0 {
+                let bit = bits.trailing_zeros();
+                bits &= bits - 1;
+                match bit {
+                    0 => pass.run(&mut self.color, c.color)?,
+                    1 => pass.run(&mut self.secondary_color, c.secondary_color)?,
+                    2 => pass.run(&mut self.normal, c.normal)?,
+                    3 => pass.run(&mut self.fog_coord, c.fog_coord)?,
+                    4 => pass.run(&mut self.edge_flag, c.edge_flag)?,
+                    5 => pass.run(&mut self.material, self.next_material)?,
+                    unit => {
+                        let unit = unit as usize - 6;
+                        pass.run(&mut self.texcoords[unit], c.texcoords[unit])?
+                    }
+                }
             }
         }
-        reserve(&mut self.color)?;
-        reserve(&mut self.secondary_color)?;
-        reserve(&mut self.normal)?;
-        for t in &mut self.texcoords {
-            reserve(t)?;
-        }
-        reserve(&mut self.fog_coord)?;
-        reserve(&mut self.edge_flag)?;
-        reserve(&mut self.material)?;
-        push(&mut self.color, c.color);
-        push(&mut self.secondary_color, c.secondary_color);
-        push(&mut self.normal, c.normal);
-        for (t, &value) in self.texcoords.iter_mut().zip(&c.texcoords) {
-            push(t, value);
-        }
-        push(&mut self.fog_coord, c.fog_coord);
-        push(&mut self.edge_flag, c.edge_flag);
-        push(&mut self.material, material);
         Ok(())
     }
 
@@ -306,7 +365,7 @@ impl VertexBatch {
             for change in changes.into_iter().chain(more).chain(units) {
                 batch.may_change(change).expect("test batches fit in memory");
             }
-            batch.push(v.position, &current(v), v.material).expect("test batches fit in memory");
+            batch.push(v.position, &current(v)).expect("test batches fit in memory");
         }
         batch
     }
