@@ -3,24 +3,35 @@
 //! process may share resources).
 //!
 //! A [`Context`] is a cheap, cloneable, `Send + Sync` handle to a `ContextInner`: the GL
-//! state machine ([`Gl`]) behind a mutex, the share group, and an *owner* word holding
-//! the token of the thread the context is current on (0: none). The owner word is
-//! claimed with a compare-and-swap, so a context is current on at most one thread;
-//! each thread's current context sits in a `thread_local!` slot (the crate's only
-//! `RefCell`), so a thread has at most one. Only the owning thread takes the state mutex,
-//! so the lock a GL call takes is never contended.
+//! state machine ([`Gl`]), the share group, and an *owner* word holding the token of the
+//! thread the context is current on, or that `Context::with` claimed it for (0: none).
+//! The owner word is claimed with a compare-and-swap, so a context is owned by at most
+//! one thread; each thread's current context sits in a `thread_local!` slot (the
+//! crate's only `RefCell`), so a thread has at most one.
 //!
-//! Lock order (never reversed): the state mutex of a context, then a share-group table,
-//! then an object's own mutex. No code holds two contexts' state mutexes at once.
+//! **The state needs no lock.** Only the owning thread ever reaches the state machine:
+//! a GL call through the thread's current context, `Context::with` after its claim,
+//! the flush when the thread gives the context up. So the state sits in an
+//! `UnsafeCell` (`StateCell`), and a GL call pays no atomic read-modify-write: only a
+//! *busy* flag, read and written by the owning thread alone, which refuses a nested
+//! entry (a `with` inside a `with` of the same context). Ownership moves between
+//! threads only through the owner word — released with a `Release` store after the
+//! last access, claimed with an `Acquire` compare-and-swap before the first — which
+//! orders one thread's accesses before the next's. A thread that gives its current
+//! context up while inside it (`Context::release_current` in a `with` closure) cannot
+//! release it then: the entry releases it when it ends.
+//!
+//! Lock order (never reversed): a context's state (entered), then a share-group table,
+//! then an object's own mutex. No code is inside two contexts' states at once.
 
 use crate::api::Gl;
 use crate::objects::ShareGroup;
 use crate::pipeline::backend::RasterBackend;
 use crate::pipeline::framebuffer::{ColorBufferId, Framebuffer, FramebufferConfig, MAX_DIMENSION};
 use crate::pipeline::present::ExternalBuffer;
-use std::cell::RefCell;
-use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, Mutex, TryLockError};
+use std::cell::{RefCell, UnsafeCell};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use thiserror::Error;
 
 /// Why a context could not be built or used.
@@ -43,10 +54,86 @@ pub enum ContextError {
 }
 
 pub(crate) struct ContextInner {
-    /// Token of the thread this context is current on, 0 if none.
+    /// Token of the thread that owns this context (current there, or claimed by
+    /// `with`), 0 if none.
     owner: AtomicU64,
-    gl: Mutex<Gl>,
+    state: StateCell,
     share: Arc<ShareGroup>,
+}
+
+/// The state machine of a context, reached by the owning thread only (see the top of
+/// this file).
+struct StateCell {
+    gl: UnsafeCell<Gl>,
+    /// The owning thread is inside the state. Atomic only so that the cell is `Sync`:
+    /// one thread reads and writes it, with `Relaxed` loads and stores (plain moves).
+    busy: AtomicBool,
+    /// The owning thread gave the context up while inside it: the entry releases the
+    /// owner word when it ends.
+    release_on_exit: AtomicBool,
+}
+
+// SAFETY: the `Gl` in the cell is reached only through `ContextInner::enter`, whose
+// callers are on the thread that owns the context; ownership passes from thread to
+// thread through the owner word (Release store, Acquire compare-and-swap), which orders
+// the accesses. `Gl` is `Send`, so using it from the next owning thread is sound.
+unsafe impl Sync for StateCell {}
+
+const _: () = {
+    const fn is_send<T: Send>() {}
+    is_send::<Gl>();
+};
+
+impl ContextInner {
+    /// Enters the state machine, or `None` if this thread is inside it already.
+    ///
+    /// # Safety
+    /// The calling thread must own the context (its token is in the owner word) for as
+    /// long as the entry lives.
+    unsafe fn enter(&self) -> Option<Entered<'_>> {
+        if self.state.busy.load(Ordering::Relaxed) {
+            return None;
+        }
+        self.state.busy.store(true, Ordering::Relaxed);
+        Some(Entered { inner: self })
+    }
+}
+
+/// Being inside a context's state machine (on its owning thread); leaving it, panics
+/// included, lets the next entry in.
+struct Entered<'a> {
+    inner: &'a ContextInner,
+}
+
+impl std::ops::Deref for Entered<'_> {
+    type Target = Gl;
+    fn deref(&self) -> &Gl {
+        // SAFETY: one entry at a time (`busy`), on the owning thread.
+        unsafe { &*self.inner.state.gl.get() }
+    }
+}
+
+impl std::ops::DerefMut for Entered<'_> {
+    fn deref_mut(&mut self) -> &mut Gl {
+        // SAFETY: as in `deref`.
+        unsafe { &mut *self.inner.state.gl.get() }
+    }
+}
+
+impl Drop for Entered<'_> {
+    fn drop(&mut self) {
+        let state = &self.inner.state;
+        if state.release_on_exit.load(Ordering::Relaxed) {
+            // The current binding was dropped inside this entry: its flush point and
+            // the release of the owner word happen now.
+            state.release_on_exit.store(false, Ordering::Relaxed);
+            self.flush_rendering();
+            state.busy.store(false, Ordering::Relaxed);
+            self.inner.owner.store(0, Ordering::Release);
+        } else {
+            state.busy.store(false, Ordering::Relaxed);
+        }
+    }
 }
 
 /// A GL context: its state, its framebuffer, and its place in a share group.
@@ -144,7 +231,11 @@ impl ContextBuilder {
         Ok(Context {
             inner: Arc::new(ContextInner {
                 owner: AtomicU64::new(0),
-                gl: Mutex::new(Gl::new(fb, share.clone(), self.raster_backend, self.render_threads)),
+                state: StateCell {
+                    gl: UnsafeCell::new(Gl::new(fb, share.clone(), self.raster_backend, self.render_threads)),
+                    busy: AtomicBool::new(false),
+                    release_on_exit: AtomicBool::new(false),
+                },
                 share,
             }),
         })
@@ -173,7 +264,16 @@ struct CurrentBinding {
 
 impl Drop for CurrentBinding {
     fn drop(&mut self) {
-        crate::objects::lock(&self.inner.gl).flush_rendering();
+        // SAFETY: a binding exists only on the thread that owns its context.
+        match unsafe { self.inner.enter() } {
+            Some(mut gl) => gl.flush_rendering(),
+            None => {
+                // Inside the state on this thread (a `with` closure gave the context
+                // up): the entry flushes and releases it when it ends.
+                self.inner.state.release_on_exit.store(true, Ordering::Relaxed);
+                return;
+            }
+        }
         // The token is read before the thread-locals go away, at thread exit too.
         let token = THREAD_TOKEN.try_with(|t| *t).unwrap_or(0);
         if token != 0 {
@@ -221,10 +321,13 @@ impl Context {
         if already {
             return Ok(());
         }
-        self.inner
-            .owner
-            .compare_exchange(0, token, Ordering::AcqRel, Ordering::Acquire)
-            .map_err(|_| ContextError::CurrentElsewhere)?;
+        match self.inner.owner.compare_exchange(0, token, Ordering::AcqRel, Ordering::Acquire) {
+            Ok(_) => {}
+            // Given up inside a `with` on this thread and not yet released: kept.
+            Err(owner)
+                if owner == token && self.inner.state.release_on_exit.swap(false, Ordering::Relaxed) => {}
+            Err(_) => return Err(ContextError::CurrentElsewhere),
+        }
         let previous = CURRENT.with(|c| c.borrow_mut().replace(CurrentBinding { inner: self.inner.clone() }));
         drop(previous);
         Ok(())
@@ -267,11 +370,9 @@ impl Context {
             Err(owner) if owner == token => None,
             Err(_) => return Err(ContextError::CurrentElsewhere),
         };
-        let mut gl = match self.inner.gl.try_lock() {
-            Ok(gl) => gl,
-            Err(TryLockError::Poisoned(p)) => p.into_inner(),
-            Err(TryLockError::WouldBlock) => return Err(ContextError::Busy),
-        };
+        // SAFETY: this thread owns the context: it claimed it above or it is current
+        // here, and the claim outlives the entry (declared before it).
+        let mut gl = unsafe { self.inner.enter() }.ok_or(ContextError::Busy)?;
         Ok(f(&mut gl))
     }
 
@@ -347,16 +448,58 @@ pub enum SavePngError {
 }
 
 /// Runs `f` on the calling thread's current context; `None` if there is none (or it is
-/// busy in an enclosing `with`). This is what every `gl::*` function does.
+/// busy in an enclosing `with`). This is what every `gl::*` function does: a
+/// thread-local lookup and the busy flag, no lock.
+#[inline]
 pub(crate) fn with_current<R>(f: impl FnOnce(&mut Gl) -> R) -> Option<R> {
     CURRENT.with(|c| {
         let binding = c.borrow();
         let inner = &binding.as_ref()?.inner;
-        let mut gl = match inner.gl.try_lock() {
-            Ok(gl) => gl,
-            Err(TryLockError::Poisoned(p)) => p.into_inner(),
-            Err(TryLockError::WouldBlock) => return None,
-        };
+        // SAFETY: the thread's current binding means the thread owns the context, and
+        // the binding (borrowed) outlives the entry.
+        let mut gl = unsafe { inner.enter() }?;
         Some(f(&mut gl))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_context_given_up_inside_with_is_released_when_with_ends() {
+        let ctx = Context::builder(2, 2).build().unwrap();
+        ctx.make_current().unwrap();
+        // Inside the state the thread cannot release it: the entry does at its end.
+        ctx.with(|_| Context::release_current()).unwrap();
+        assert!(!ctx.is_current() && Context::current().is_none());
+        let other = ctx.clone();
+        std::thread::spawn(move || {
+            other.make_current().unwrap();
+            Context::release_current();
+        })
+        .join()
+        .unwrap();
+        // Given up and taken back inside one `with`: still current, nothing released.
+        ctx.make_current().unwrap();
+        ctx.with(|_| {
+            Context::release_current();
+            ctx.make_current().unwrap();
+        })
+        .unwrap();
+        assert!(ctx.is_current() && Context::current().is_some_and(|c| c.same_as(&ctx)));
+        let other = ctx.clone();
+        let elsewhere = std::thread::spawn(move || other.make_current()).join().unwrap();
+        assert_eq!(elsewhere, Err(ContextError::CurrentElsewhere));
+        Context::release_current();
+    }
+
+    #[test]
+    fn a_gl_call_inside_with_of_the_current_context_is_refused() {
+        let ctx = Context::builder(2, 2).build().unwrap();
+        ctx.make_current().unwrap();
+        assert_eq!(ctx.with(|_| with_current(|_| 1)).unwrap(), None);
+        assert_eq!(with_current(|_| 1), Some(1));
+        Context::release_current();
+    }
 }
