@@ -84,8 +84,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let vertices = best_rate(|| batch(&|f| gl::Vertex3f(f, 0.5, 0.25)));
     println!("{:<44} {:>10.1} ns/call", "gl::Vertex3f between glBegin and glEnd", 1e9 / vertices);
-    let normals = best_rate(|| batch(&|f| gl::Normal3f(f, 0.0, 1.0)));
-    println!("{:<44} {:>10.1} ns/call", "gl::Normal3f between glBegin and glEnd", 1e9 / normals);
+    let pairs = best_rate(|| {
+        batch(&|f| {
+            gl::Normal3f(f, 0.0, 1.0);
+            gl::Vertex3f(f, 0.5, 0.25)
+        })
+    });
+    println!("{:<44} {:>10.1} ns/pair", "gl::Normal3f + gl::Vertex3f, varying normals", 1e9 / pairs);
     gl::Disable(gl::SCISSOR_TEST);
     gl::Scissor(0, 0, w as i32, h as i32);
 

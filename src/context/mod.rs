@@ -90,6 +90,7 @@ impl ContextInner {
     /// # Safety
     /// The calling thread must own the context (its token is in the owner word) for as
     /// long as the entry lives.
+    #[inline]
     unsafe fn enter(&self) -> Option<Entered<'_>> {
         if self.state.busy.load(Ordering::Relaxed) {
             return None;
@@ -107,6 +108,7 @@ struct Entered<'a> {
 
 impl std::ops::Deref for Entered<'_> {
     type Target = Gl;
+    #[inline]
     fn deref(&self) -> &Gl {
         // SAFETY: one entry at a time (`busy`), on the owning thread.
         unsafe { &*self.inner.state.gl.get() }
@@ -114,6 +116,7 @@ impl std::ops::Deref for Entered<'_> {
 }
 
 impl std::ops::DerefMut for Entered<'_> {
+    #[inline]
     fn deref_mut(&mut self) -> &mut Gl {
         // SAFETY: as in `deref`.
         unsafe { &mut *self.inner.state.gl.get() }
@@ -121,6 +124,7 @@ impl std::ops::DerefMut for Entered<'_> {
 }
 
 impl Drop for Entered<'_> {
+    #[inline]
     fn drop(&mut self) {
         let state = &self.inner.state;
         if state.release_on_exit.load(Ordering::Relaxed) {

@@ -239,6 +239,10 @@ impl Lighting {
     /// (n ⊙ ĥ_i)^s_rm, r_i = 2 (n · VP_pli) n − VP_pli. With separate specular colour
     /// the specular sum is the secondary colour, otherwise it is added into the primary
     /// and the secondary is 0. The alpha is d_cm's; everything is clamped to [0, 1].
+    ///
+    /// Inline, so that a caller's loop over vertices (the vertex stage's batch) hoists
+    /// what does not change from vertex to vertex: the tracking, the viewer, the lights.
+    #[inline]
     pub fn shade(&self, eye_position: Vec4, eye_normal: Vec3, face: &FaceTerms, color: [f32; 4]) -> LitColor {
         let t = face.tracked;
         let m = &face.material;
