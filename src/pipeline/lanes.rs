@@ -76,33 +76,28 @@ pub fn pack(r: &U32s, g: &U32s, b: &U32s, a: &U32s) -> U32s {
     out
 }
 
-/// `x / 255` rounded to nearest, exact for 0 ≤ x ≤ 255² (no ties exist: 255 is odd).
-#[inline(always)]
-fn div255(x: u16) -> u16 {
-    let x = x + 128;
-    (x + (x >> 8)) >> 8
-}
-
 /// Blending with `GL_SRC_ALPHA`, `GL_ONE_MINUS_SRC_ALPHA` and `GL_FUNC_ADD` on every
 /// channel (GL 2.1 §4.1.8) of packed pixels, in exact integer arithmetic:
 /// round((s·a + d·(255 − a)) / 255). The general path's float blend rounds to the same
 /// value — its exact result is never within 1/510 of a tie — as a test below checks.
+///
+/// Two channels ride in one word at a time (bytes 0 and 2, then 1 and 3), each in a
+/// 16-bit half: s·a + d·(255 − a) ≤ 255² fits a half, and so does the rounding
+/// division `(x + 128 + ((x + 128) >> 8)) >> 8`, exact for 0 ≤ x ≤ 255² (255 is odd,
+/// so no x / 255 is a tie).
 #[inline(always)]
 pub fn blend_src_alpha(src: &U32s, dst: &U32s) -> U32s {
+    const HALVES: u32 = 0x00FF_00FF;
     let mut out = [0u32; LANES];
-    let mut channels = [[0u16; LANES]; 4];
-    for (channel, shift) in channels.iter_mut().zip(CHANNEL_SHIFT) {
-        for l in 0..LANES {
-            let s = (src[l] >> shift & 0xFF) as u16;
-            let d = (dst[l] >> shift & 0xFF) as u16;
-            let a = (src[l] >> CHANNEL_SHIFT[3] & 0xFF) as u16;
-            channel[l] = div255(s * a + d * (255 - a));
-        }
-    }
-    for (c, channel) in channels.iter().enumerate() {
-        for l in 0..LANES {
-            out[l] |= (channel[l] as u32) << CHANNEL_SHIFT[c];
-        }
+    for l in 0..LANES {
+        let a = src[l] >> CHANNEL_SHIFT[3] & 0xFF;
+        let blend = |s: u32, d: u32| {
+            let x = s * a + d * (255 - a) + 0x0080_0080;
+            ((x + ((x >> 8) & HALVES)) >> 8) & HALVES
+        };
+        let even = blend(src[l] & HALVES, dst[l] & HALVES);
+        let odd = blend(src[l] >> 8 & HALVES, dst[l] >> 8 & HALVES);
+        out[l] = even | odd << 8;
     }
     out
 }
