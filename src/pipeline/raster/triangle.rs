@@ -42,8 +42,13 @@ const HALF: i64 = 1 << (SUBPIXEL_BITS - 1);
 /// so a block never straddles two tiles.
 pub const BLOCK: usize = 8;
 
+/// `v` on the fixed-point grid, rounded to nearest (halves away from zero, as
+/// `f32::round`, without its library call on baseline x86-64).
+#[inline]
 fn snap(v: f32) -> i64 {
-    (v * ONE).round() as i64
+    let t = v * ONE;
+    // From 2^23 on every f32 is an integer already (and adding ½ would round).
+    if t.abs() >= (1 << 23) as f32 { t as i64 } else { (t + 0.5f32.copysign(t)) as i64 }
 }
 
 /// The tie rule for an edge a → b of a counter-clockwise triangle (interior on the left)
@@ -112,11 +117,30 @@ impl Edge {
         (e + sx.min(0) + sy.min(0), e + sx.max(0) + sy.max(0))
     }
 
-    /// The coverage bits of this edge over the block at (x, y).
+    /// The coverage bits of this edge over the block at (x, y), whose `E + bias` runs
+    /// from `lo` to `hi` ([`Edge::range_over_block`]).
     #[inline]
-    fn mask_over_block(&self, x: i64, y: i64) -> u64 {
+    fn mask_over_block(&self, x: i64, y: i64, lo: i64, hi: i64) -> u64 {
+        let corner = self.at(x, y) + self.bias;
+        // Every value over the block lies in [lo, hi]; when that is narrower than 2^31
+        // (edges shorter than about 1000 pixels) the whole test runs in 32-bit lanes.
+        let limit = 1i64 << 30;
+        if lo >= -limit && hi < limit {
+            let (corner, sx, sy) = (corner as i32, self.step_x as i32, self.step_y as i32);
+            let columns: [i32; BLOCK] = std::array::from_fn(|lx| lx as i32 * sx);
+            let mut mask = 0u64;
+            for ly in 0..BLOCK {
+                let row = corner + ly as i32 * sy;
+                let mut bits = 0u64;
+                for (lx, column) in columns.iter().enumerate() {
+                    bits |= ((row + column > 0) as u64) << lx;
+                }
+                mask |= bits << (ly * BLOCK);
+            }
+            return mask;
+        }
         let mut mask = 0u64;
-        let mut row = self.at(x, y) + self.bias;
+        let mut row = corner;
         for ly in 0..BLOCK {
             let mut e = row;
             for lx in 0..BLOCK {
@@ -155,6 +179,7 @@ impl Triangle {
     /// Sets up triangle (v0, v1, v2), either orientation, for fragments inside
     /// `bounds`, with planes for its first `count` varyings; `None` when it is
     /// degenerate or covers no pixel centre of `bounds`' box.
+    #[inline]
     pub fn new(
         v: [&WindowVertex; 3],
         count: usize,
@@ -258,7 +283,7 @@ impl Triangle {
                         break;
                     }
                     if lo <= 0 {
-                        mask &= edge.mask_over_block(bx as i64, by as i64);
+                        mask &= edge.mask_over_block(bx as i64, by as i64, lo, hi);
                     }
                 }
                 if let (Some(pattern), true) = (stipple, mask != 0) {
@@ -451,6 +476,40 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn long_edges_take_the_64_bit_test_and_cover_the_same_pixels() {
+        // Edges thousands of pixels long: their values over a block pass 2^30.
+        let mut seed = 99u32;
+        let mut next = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1 << 24) as f32 * 6000.0 - 1000.0
+        };
+        let bounds = PixelRect { x0: 2000, y0: 1500, x1: 2064, y1: 1564 };
+        let mut covered = 0;
+        for n in 0..200 {
+            let mut t = [wv(next(), next(), 0.0), wv(next(), next(), 0.0), wv(next(), next(), 0.0)];
+            // Every other triangle is pinned to pass through the window.
+            if n % 2 == 0 {
+                t[0] = wv(2031.3, 1529.7, 0.0);
+            }
+            let mut got = vec![false; 64 * 64];
+            fragments([&t[0], &t[1], &t[2]], 0, None, bounds, |x, y, _, _| {
+                got[(y - 1500) * 64 + (x - 2000)] = true;
+            });
+            for y in 1500..1564 {
+                for x in 2000..2064 {
+                    assert_eq!(
+                        got[(y - 1500) * 64 + (x - 2000)],
+                        covers(&t, x, y),
+                        "triangle {n} ({x}, {y})"
+                    );
+                    covered += covers(&t, x, y) as usize;
+                }
+            }
+        }
+        assert!(covered > 64 * 64 * 20, "the test covers too little: {covered}");
     }
 
     #[test]
