@@ -4,10 +4,15 @@
 //! - `states`: one [`RasterState`] per draw (fragment operations, styles, bounds), so
 //!   later GL state changes cannot reach work already queued;
 //! - `primitives`: the set-up primitives in submission order, each naming its draw
-//!   state, its first vertex in `vertices` (3 for a triangle, 2 for a segment, 1 for a
-//!   point), its flat-shaded varyings in `flats` if any, its facing, and for a segment
-//!   the stipple counter value it starts at (§3.4.2; the counter is advanced at
-//!   recording exactly as rasterizing the whole segment advances it);
+//!   state, its first vertex in `vertex_data` (3 for a triangle, 2 for a segment, 1 for
+//!   a point) and how many varyings its vertices keep, its flat-shaded colours in
+//!   `flats` if any, its facing, and for a segment the stipple counter value it starts
+//!   at (§3.4.2; the counter is advanced at recording exactly as rasterizing the whole
+//!   segment advances it);
+//! - `vertex_data`: the vertices packed as x, y, z, 1/w and only the varyings the
+//!   primitive's rasterization reads (the draw's fragment core loop decides: 4 for a
+//!   smooth-shaded triangle in a fast loop), so recording copies little and a flush
+//!   walks little memory;
 //! - `tiles`: for each [`TILE`] × [`TILE`] pixel tile of the framebuffer, row-major
 //!   from the bottom-left, the indices of the primitives whose conservative bounding
 //!   box (clipped to the draw's bounds) touches it, in submission order.
@@ -26,21 +31,22 @@
 //! recorder flushes on the spot (the framebuffer is at hand), so a huge draw costs
 //! time, not unbounded memory. Everything is reused from flush to flush.
 
+use super::backend::FLAT_VARYINGS;
 use super::backend::{self, PrimitiveSink, RasterState, intersect};
 use super::clear::PixelRect;
 use super::fragment;
 use super::framebuffer::{Framebuffer, RenderTarget};
 use super::raster::line::StippleCounter;
 use super::raster::point::{PointStyle, width_of};
-use super::vertex::{Varyings, slot};
+use super::vertex::{MAX_VARYINGS, Varyings, slot};
 use super::viewport::WindowVertex;
 
 /// Tile edge in pixels: 64 × 64 RGBA8 colour plus 32-bit depth is 32 KiB, the size of
 /// a level-1 data cache.
 pub const TILE: usize = 64;
 
-/// Queued vertices that trigger a flush (about 8 MiB of window vertices).
-const MAX_VERTICES: usize = 1 << 16;
+/// Queued vertex floats that trigger a flush (8 MiB).
+const MAX_VERTEX_FLOATS: usize = 1 << 21;
 /// Queued tile entries that trigger a flush (16 MiB of indices).
 const MAX_ENTRIES: usize = 1 << 22;
 
@@ -56,18 +62,28 @@ enum Shape {
 #[derive(Debug, Clone, Copy)]
 struct Recorded {
     shape: Shape,
+    /// Where its vertices start in `vertex_data`.
     first_vertex: u32,
+    /// How many varyings each of its vertices keeps.
+    varyings: u8,
     flat: u32,
     state: u32,
     front: bool,
 }
 
+/// Floats a recorded vertex keeps before its varyings: x, y, z, 1/w.
+const VERTEX_HEADER: usize = 4;
+
 /// The queued work of a context (see the module docs).
 #[derive(Debug)]
 pub struct Bins {
     states: Vec<RasterState>,
-    vertices: Vec<WindowVertex>,
-    flats: Vec<Varyings>,
+    /// The queued vertices, packed: x, y, z, 1/w and the varyings their primitive's
+    /// rasterization reads, no more (a window vertex holds 50 floats of varyings, a
+    /// smooth-shaded triangle's fast loop reads 4).
+    vertex_data: Vec<f32>,
+    /// Flat shading's provoking colours, `FLAT_VARYINGS` floats each.
+    flats: Vec<[f32; FLAT_VARYINGS]>,
     primitives: Vec<Recorded>,
     tiles: Vec<Vec<u32>>,
     entries: usize,
@@ -99,7 +115,7 @@ impl Bins {
     pub fn with_threads(threads: usize) -> Self {
         Bins {
             states: Vec::new(),
-            vertices: Vec::new(),
+            vertex_data: Vec::new(),
             flats: Vec::new(),
             primitives: Vec::new(),
             tiles: Vec::new(),
@@ -180,7 +196,7 @@ impl Bins {
             }
         }
         self.states.clear();
-        self.vertices.clear();
+        self.vertex_data.clear();
         self.flats.clear();
         self.primitives.clear();
         self.tiles.iter_mut().for_each(Vec::clear);
@@ -209,17 +225,37 @@ impl Bins {
     fn rasterize(&self, fb: &mut RenderTarget, p: &Recorded, tile: PixelRect) {
         let state = &self.states[p.state as usize];
         let bounds = intersect(state.bounds, tile);
-        let v = &self.vertices[p.first_vertex as usize..];
-        let flat = (p.flat != NO_FLAT).then(|| &self.flats[p.flat as usize]);
+        let stride = VERTEX_HEADER + p.varyings as usize;
+        let data = &self.vertex_data[p.first_vertex as usize..];
+        let vertex = |i: usize| unpack_vertex(&data[i * stride..(i + 1) * stride]);
+        let flat = (p.flat != NO_FLAT).then(|| {
+            let mut varyings = [0.0; MAX_VARYINGS];
+            varyings[..FLAT_VARYINGS].copy_from_slice(&self.flats[p.flat as usize]);
+            varyings
+        });
+        let flat = flat.as_ref();
         let process = |f: &_| fragment::process(fb, &state.fragment, f);
         match p.shape {
-            Shape::Triangle => backend::triangle(state, [&v[0], &v[1], &v[2]], flat, p.front, bounds, fb),
-            Shape::Line { mut counter } => {
-                backend::line_fragments(state, &v[0], &v[1], flat, &mut counter, p.front, bounds, process)
+            Shape::Triangle => {
+                let v = [vertex(0), vertex(1), vertex(2)];
+                backend::triangle(state, [&v[0], &v[1], &v[2]], flat, p.front, bounds, fb)
             }
-            Shape::Point => backend::point_fragments(state, &v[0], p.front, bounds, process),
+            Shape::Line { mut counter } => {
+                let (a, b) = (vertex(0), vertex(1));
+                backend::line_fragments(state, &a, &b, flat, &mut counter, p.front, bounds, process)
+            }
+            Shape::Point => backend::point_fragments(state, &vertex(0), p.front, bounds, process),
         }
     }
+}
+
+/// A window vertex from its packed form (`Bins::vertex_data`); the varyings it did not
+/// keep are zero (its primitive's rasterization never reads them).
+#[inline]
+fn unpack_vertex(packed: &[f32]) -> WindowVertex {
+    let mut varyings = [0.0; MAX_VARYINGS];
+    varyings[..packed.len() - VERTEX_HEADER].copy_from_slice(&packed[VERTEX_HEADER..]);
+    WindowVertex { x: packed[0], y: packed[1], z: packed[2], inv_w: packed[3], varyings, edge_flag: true }
 }
 
 /// Records one draw's primitives (a [`PrimitiveSink`]).
@@ -265,6 +301,7 @@ impl Recorder<'_> {
         &mut self,
         shape: Shape,
         vertices: &[&WindowVertex],
+        varyings: usize,
         flat: Option<&Varyings>,
         front: bool,
         margin: f32,
@@ -274,7 +311,9 @@ impl Recorder<'_> {
             return;
         }
         let bins = &mut *self.bins;
-        if bins.vertices.len() + vertices.len() > MAX_VERTICES || bins.entries >= MAX_ENTRIES {
+        let varyings = varyings.min(MAX_VARYINGS);
+        let floats = vertices.len() * (VERTEX_HEADER + varyings);
+        if bins.vertex_data.len() + floats > MAX_VERTEX_FLOATS || bins.entries >= MAX_ENTRIES {
             // Flush now; this draw's state stays for what it records next.
             let state = bins.states.last().expect("a draw is being recorded").clone();
             bins.flush(self.fb);
@@ -282,7 +321,9 @@ impl Recorder<'_> {
         }
         let flat = match flat {
             Some(f) => {
-                bins.flats.push(*f);
+                let mut colours = [0.0; FLAT_VARYINGS];
+                colours.copy_from_slice(&f[..FLAT_VARYINGS]);
+                bins.flats.push(colours);
                 bins.flats.len() as u32 - 1
             }
             None => NO_FLAT,
@@ -290,12 +331,16 @@ impl Recorder<'_> {
         let index = bins.primitives.len() as u32;
         bins.primitives.push(Recorded {
             shape,
-            first_vertex: bins.vertices.len() as u32,
+            first_vertex: bins.vertex_data.len() as u32,
+            varyings: varyings as u8,
             flat,
             state: bins.states.len() as u32 - 1,
             front,
         });
-        bins.vertices.extend(vertices.iter().map(|&&v| v));
+        for v in vertices {
+            bins.vertex_data.extend_from_slice(&[v.x, v.y, v.z, v.inv_w]);
+            bins.vertex_data.extend_from_slice(&v.varyings[..varyings]);
+        }
         let (tx0, tx1) = (area.x0 / TILE, (area.x1 - 1) / TILE);
         let (ty0, ty1) = (area.y0 / TILE, (area.y1 - 1) / TILE);
         for ty in ty0..=ty1 {
@@ -310,7 +355,9 @@ impl Recorder<'_> {
 
 impl PrimitiveSink for Recorder<'_> {
     fn triangle(&mut self, v: [&WindowVertex; 3], flat: Option<&Varyings>, front: bool) {
-        self.push(Shape::Triangle, &v, flat, front, 1.0);
+        let state = self.state();
+        let varyings = state.kernel.varyings_needed(state.varying_count);
+        self.push(Shape::Triangle, &v, varyings, flat, front, 1.0);
     }
 
     fn line(
@@ -325,14 +372,23 @@ impl PrimitiveSink for Recorder<'_> {
         let style = self.state().line;
         super::raster::line::advance_stipple(a, b, &style, counter);
         // The parallelogram reaches w/2 across the segment and half a pixel past an end.
-        self.push(Shape::Line { counter: start }, &[a, b], flat, front, style.width as f32 / 2.0 + 2.0);
+        let varyings = self.state().varying_count;
+        self.push(
+            Shape::Line { counter: start },
+            &[a, b],
+            varyings,
+            flat,
+            front,
+            style.width as f32 / 2.0 + 2.0,
+        );
     }
 
     fn point(&mut self, v: &WindowVertex, front: bool) {
-        let width = match self.state().point {
-            PointStyle::Width(w) => w,
-            PointStyle::PerVertex => width_of(v.varyings[slot::POINT_SIZE]),
+        let (width, varyings) = match self.state().point {
+            PointStyle::Width(w) => (w, self.state().varying_count),
+            // The point rasterizer reads the size after the interpolated varyings.
+            PointStyle::PerVertex => (width_of(v.varyings[slot::POINT_SIZE]), MAX_VARYINGS),
         };
-        self.push(Shape::Point, &[v], None, front, width as f32 / 2.0 + 2.0);
+        self.push(Shape::Point, &[v], varyings, None, front, width as f32 / 2.0 + 2.0);
     }
 }
