@@ -20,6 +20,7 @@ use crate::error::{GlError, GlResult};
 use crate::pipeline::fragment::{Fog, FogEquation};
 use crate::state::Cap;
 use crate::state::fog::{FogCoordSource, FogMode};
+use crate::state::lighting::ColorControl;
 use crate::types::*;
 
 /// A `glFog` parameter name, decoded.
@@ -189,9 +190,15 @@ impl Gl {
     }
 
     /// Whether the colour sum applies (GL 2.1 §3.9): `GL_COLOR_SUM`, or always while
-    /// lighting is enabled (there being no vertex shader yet).
+    /// lighting is enabled (there being no vertex shader yet). Lighting with
+    /// `GL_SINGLE_COLOR` makes every secondary colour (0, 0, 0, 0) (§2.14.1), so there
+    /// the sum adds nothing and is left out, which lets such draws take the fragment
+    /// core's fast loops: primary + 0 clamps to what the primary converts to anyway.
     pub(crate) fn color_sum_applies(&self) -> bool {
-        self.state.enables.get(Cap::ColorSum) || self.state.enables.get(Cap::Lighting)
+        if self.state.enables.get(Cap::Lighting) {
+            return self.state.lighting.model.color_control == ColorControl::SeparateSpecularColor;
+        }
+        self.state.enables.get(Cap::ColorSum)
     }
 
     /// Fog of a draw, `None` when `GL_FOG` is disabled (GL 2.1 §3.10).
