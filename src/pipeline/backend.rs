@@ -116,9 +116,9 @@ fn faced(front: bool, f: &Fragment, emit: &mut impl FnMut(&Fragment)) {
 /// Rasterizes a filled triangle into `target`, fragments inside `bounds` only, polygon
 /// stipple applied: set-up once, then its 8×8 blocks through the draw's fragment core
 /// loop (`quad.rs`).
-pub fn triangle(
+pub fn triangle<V: raster::triangle::TriangleVertex>(
     state: &RasterState,
-    v: [&WindowVertex; 3],
+    v: [&V; 3],
     flat: Option<&Varyings>,
     front: bool,
     bounds: PixelRect,

@@ -38,6 +38,7 @@ use super::fragment;
 use super::framebuffer::{Framebuffer, RenderTarget};
 use super::raster::line::StippleCounter;
 use super::raster::point::{PointStyle, width_of};
+use super::raster::triangle::PackedVertex;
 use super::vertex::{MAX_VARYINGS, Varyings, slot};
 use super::viewport::WindowVertex;
 
@@ -237,8 +238,8 @@ impl Bins {
         let process = |f: &_| fragment::process(fb, &state.fragment, f);
         match p.shape {
             Shape::Triangle => {
-                let v = [vertex(0), vertex(1), vertex(2)];
-                backend::triangle(state, [&v[0], &v[1], &v[2]], flat, p.front, bounds, fb)
+                let packed = |i: usize| PackedVertex(&data[i * stride..(i + 1) * stride]);
+                backend::triangle(state, [&packed(0), &packed(1), &packed(2)], flat, p.front, bounds, fb)
             }
             Shape::Line { mut counter } => {
                 let (a, b) = (vertex(0), vertex(1));

@@ -59,6 +59,58 @@ pub fn is_bottom_left(dx: i64, dy: i64) -> bool {
     dy < 0 || (dy == 0 && dx > 0)
 }
 
+/// What triangle set-up reads of a vertex: its window position, 1/w and leading
+/// varyings. A [`WindowVertex`], or a vertex packed by the binned back end
+/// ([`PackedVertex`]).
+pub trait TriangleVertex {
+    fn x(&self) -> f32;
+    fn y(&self) -> f32;
+    fn z(&self) -> f32;
+    fn inv_w(&self) -> f32;
+    /// Varying `k`, for `k` below the count set-up was asked for.
+    fn varying(&self, k: usize) -> f32;
+}
+
+impl TriangleVertex for WindowVertex {
+    fn x(&self) -> f32 {
+        self.x
+    }
+    fn y(&self) -> f32 {
+        self.y
+    }
+    fn z(&self) -> f32 {
+        self.z
+    }
+    fn inv_w(&self) -> f32 {
+        self.inv_w
+    }
+    fn varying(&self, k: usize) -> f32 {
+        self.varyings[k]
+    }
+}
+
+/// A vertex as x, y, z, 1/w and then its varyings, in one slice.
+#[derive(Debug, Clone, Copy)]
+pub struct PackedVertex<'a>(pub &'a [f32]);
+
+impl TriangleVertex for PackedVertex<'_> {
+    fn x(&self) -> f32 {
+        self.0[0]
+    }
+    fn y(&self) -> f32 {
+        self.0[1]
+    }
+    fn z(&self) -> f32 {
+        self.0[2]
+    }
+    fn inv_w(&self) -> f32 {
+        self.0[3]
+    }
+    fn varying(&self, k: usize) -> f32 {
+        self.0[4 + k]
+    }
+}
+
 /// An attribute linear in window space over integer pixel offsets from the triangle's
 /// origin pixel.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -117,10 +169,10 @@ impl Edge {
         (e + sx.min(0) + sy.min(0), e + sx.max(0) + sy.max(0))
     }
 
-    /// The coverage bits of this edge over the block at (x, y), whose `E + bias` runs
-    /// from `lo` to `hi` ([`Edge::range_over_block`]).
+    /// The coverage bits of this edge over rows `rows` of the block at (x, y), whose
+    /// `E + bias` runs from `lo` to `hi` ([`Edge::range_over_block`]).
     #[inline]
-    fn mask_over_block(&self, x: i64, y: i64, lo: i64, hi: i64) -> u64 {
+    fn mask_over_block(&self, x: i64, y: i64, lo: i64, hi: i64, rows: std::ops::Range<usize>) -> u64 {
         let corner = self.at(x, y) + self.bias;
         // Every value over the block lies in [lo, hi]; when that is narrower than 2^31
         // (edges shorter than about 1000 pixels) the whole test runs in 32-bit lanes.
@@ -129,7 +181,7 @@ impl Edge {
             let (corner, sx, sy) = (corner as i32, self.step_x as i32, self.step_y as i32);
             let columns: [i32; BLOCK] = std::array::from_fn(|lx| lx as i32 * sx);
             let mut mask = 0u64;
-            for ly in 0..BLOCK {
+            for ly in rows {
                 let row = corner + ly as i32 * sy;
                 let mut bits = 0u64;
                 for (lx, column) in columns.iter().enumerate() {
@@ -140,8 +192,8 @@ impl Edge {
             return mask;
         }
         let mut mask = 0u64;
-        let mut row = corner;
-        for ly in 0..BLOCK {
+        let mut row = corner + rows.start as i64 * self.step_y;
+        for ly in rows {
             let mut e = row;
             for lx in 0..BLOCK {
                 mask |= ((e > 0) as u64) << (ly * BLOCK + lx);
@@ -180,14 +232,14 @@ impl Triangle {
     /// `bounds`, with planes for its first `count` varyings; `None` when it is
     /// degenerate or covers no pixel centre of `bounds`' box.
     #[inline]
-    pub fn new(
-        v: [&WindowVertex; 3],
+    pub fn new<V: TriangleVertex>(
+        v: [&V; 3],
         count: usize,
         flat: Option<(&Varyings, usize)>,
         front_facing: bool,
         bounds: PixelRect,
     ) -> Option<Self> {
-        let p = v.map(|v| (snap(v.x), snap(v.y)));
+        let p = v.map(|v| (snap(v.x()), snap(v.y())));
         let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
         if area == 0 {
             return None;
@@ -238,16 +290,16 @@ impl Triangle {
             let dy = (d2 * x1r - d1 * x2r) * inv_area;
             Plane { c: (a[0] + dx * centre.0 + dy * centre.1) as f32, dx: dx as f32, dy: dy as f32 }
         };
-        let z = plane(v.map(|v| v.z as f64));
-        let affine = v[0].inv_w == v[1].inv_w && v[0].inv_w == v[2].inv_w;
-        let inv_w = (!affine).then(|| plane(v.map(|v| v.inv_w as f64)));
+        let z = plane(v.map(|v| v.z() as f64));
+        let affine = v[0].inv_w() == v[1].inv_w() && v[0].inv_w() == v[2].inv_w();
+        let inv_w = (!affine).then(|| plane(v.map(|v| v.inv_w() as f64)));
         let varying_count = count.min(MAX_VARYINGS);
         let mut varyings = [Plane::default(); MAX_VARYINGS];
         for (k, out) in varyings.iter_mut().enumerate().take(varying_count) {
             *out = if affine {
-                plane(v.map(|v| v.varyings[k] as f64))
+                plane(v.map(|v| v.varying(k) as f64))
             } else {
-                plane(v.map(|v| v.varyings[k] as f64 * v.inv_w as f64))
+                plane(v.map(|v| v.varying(k) as f64 * v.inv_w() as f64))
             };
         }
         Some(Triangle {
@@ -271,7 +323,8 @@ impl Triangle {
         let r = self.rect;
         let mut by = r.y0 & !(BLOCK - 1);
         while by < r.y1 {
-            let rows = rows_mask(r.y0.saturating_sub(by), (r.y1 - by).min(BLOCK));
+            let row_range = r.y0.saturating_sub(by)..(r.y1 - by).min(BLOCK);
+            let rows = rows_mask(row_range.start, row_range.end);
             let mut bx = r.x0 & !(BLOCK - 1);
             while bx < r.x1 {
                 let columns = columns_mask(r.x0.saturating_sub(bx), (r.x1 - bx).min(BLOCK));
@@ -283,7 +336,7 @@ impl Triangle {
                         break;
                     }
                     if lo <= 0 {
-                        mask &= edge.mask_over_block(bx as i64, by as i64, lo, hi);
+                        mask &= edge.mask_over_block(bx as i64, by as i64, lo, hi, row_range.clone());
                     }
                 }
                 if let (Some(pattern), true) = (stipple, mask != 0) {
