@@ -228,6 +228,20 @@ fn equation(e: BlendEquation, s: f32, fs: f32, d: f32, fd: f32) -> f32 {
 }
 
 impl Blend {
+    /// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` with `GL_FUNC_ADD`: the
+    /// source over the destination by its alpha, the most common blend.
+    pub fn source_alpha_over() -> Blend {
+        Blend {
+            src_rgb: BlendFactor::SrcAlpha,
+            dst_rgb: BlendFactor::OneMinusSrcAlpha,
+            src_alpha: BlendFactor::SrcAlpha,
+            dst_alpha: BlendFactor::OneMinusSrcAlpha,
+            equation_rgb: BlendEquation::Add,
+            equation_alpha: BlendEquation::Add,
+            constant: [0.0; 4],
+        }
+    }
+
     /// Whether blending with these factors and equations leaves the source as it is.
     pub fn is_identity(&self) -> bool {
         let passes_source = |e: BlendEquation, s: BlendFactor, d: BlendFactor| {

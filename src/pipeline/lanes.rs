@@ -136,7 +136,6 @@ mod tests {
     use super::*;
     use crate::pipeline::fragment::to_unorm8;
     use crate::pipeline::fragment_ops::Blend;
-    use crate::state::fragment::{BlendEquation, BlendFactor};
 
     #[test]
     fn unorm8_equals_the_scalar_conversion() {
@@ -177,15 +176,7 @@ mod tests {
 
     #[test]
     fn integer_source_alpha_blending_equals_the_float_blend_everywhere() {
-        let float = Blend {
-            src_rgb: BlendFactor::SrcAlpha,
-            dst_rgb: BlendFactor::OneMinusSrcAlpha,
-            src_alpha: BlendFactor::SrcAlpha,
-            dst_alpha: BlendFactor::OneMinusSrcAlpha,
-            equation_rgb: BlendEquation::Add,
-            equation_alpha: BlendEquation::Add,
-            constant: [0.0; 4],
-        };
+        let float = Blend::source_alpha_over();
         // Every source channel, destination channel and source alpha.
         for a in 0..=255u32 {
             for s in 0..=255u32 {

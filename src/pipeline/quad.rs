@@ -31,7 +31,7 @@ use super::lanes::{self, F32s, LANES, SPAN_WIDTH, U32s};
 use super::raster::Fragment;
 use super::raster::triangle::{BLOCK, BitIter, Plane, Triangle};
 use super::vertex::{MAX_VARYINGS, slot};
-use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc};
+use crate::state::fragment::CompareFunc;
 
 /// Shades the covered pixels (mask bit `8·ly + lx`) of the block at (bx, by).
 pub type BlockShader = fn(&mut RenderTarget, &FragmentState, &Triangle, usize, usize, u64);
@@ -123,14 +123,9 @@ fn fast_source(triangle: &Triangle) -> Option<u8> {
 }
 
 /// Whether `b` is `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` with `GL_FUNC_ADD`
-/// on colour and alpha.
+/// on colour and alpha (the constant colour is not read then).
 fn is_source_alpha_blend(b: &Blend) -> bool {
-    b.src_rgb == BlendFactor::SrcAlpha
-        && b.src_alpha == BlendFactor::SrcAlpha
-        && b.dst_rgb == BlendFactor::OneMinusSrcAlpha
-        && b.dst_alpha == BlendFactor::OneMinusSrcAlpha
-        && b.equation_rgb == BlendEquation::Add
-        && b.equation_alpha == BlendEquation::Add
+    *b == Blend { constant: b.constant, ..Blend::source_alpha_over() }
 }
 
 // Colour sources and depth tests as const parameters of the fast loop.
@@ -407,6 +402,7 @@ mod tests {
     use crate::pipeline::fragment_ops::{DepthTest, FragmentOps};
     use crate::pipeline::framebuffer::{Framebuffer, FramebufferConfig};
     use crate::pipeline::viewport::WindowVertex;
+    use crate::state::fragment::BlendFactor;
 
     fn vertex(x: f32, y: f32, z: f32, inv_w: f32, rgba: [f32; 4]) -> WindowVertex {
         let mut varyings = [0.0; MAX_VARYINGS];
@@ -479,19 +475,7 @@ mod tests {
     }
 
     fn state(depth: Option<DepthTest>, blend: bool, mask: [bool; 4]) -> FragmentState {
-        let color = if blend {
-            ColorOp::Blend(Blend {
-                src_rgb: BlendFactor::SrcAlpha,
-                dst_rgb: BlendFactor::OneMinusSrcAlpha,
-                src_alpha: BlendFactor::SrcAlpha,
-                dst_alpha: BlendFactor::OneMinusSrcAlpha,
-                equation_rgb: BlendEquation::Add,
-                equation_alpha: BlendEquation::Add,
-                constant: [0.0; 4],
-            })
-        } else {
-            ColorOp::Replace
-        };
+        let color = if blend { ColorOp::Blend(Blend::source_alpha_over()) } else { ColorOp::Replace };
         FragmentState::new(mask, true, false).with_ops(FragmentOps { depth, color, ..FragmentOps::default() })
     }
 
