@@ -7,9 +7,11 @@
 //! A [`BlockShader`] is the function a triangle's blocks go to, picked per triangle from
 //! the kernel and the triangle's colour source (flat, affine or perspective-correct).
 //!
-//! **Fast loops** (one 8×2 span of four quads at a time, `lanes`) cover the common state with no per-fragment branch on state: primary
-//! colour only (no colour sum, fog, Phong shading, alpha or stencil test), depth test
-//! off or `GL_LESS`/`GL_LEQUAL` on a 16- or 24-bit buffer with or without writes,
+//! **Fast loops** (one 8×2 span of four quads at a time, `lanes`) cover the common
+//! state with no per-fragment branch on state: primary colour only (no colour sum, fog,
+//! Phong shading, alpha or stencil test), depth test off or on with any function (read
+//! once per block as the outcomes it accepts) on a 16- or 24-bit buffer, with or
+//! without writes,
 //! blending off or `GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA` with `GL_FUNC_ADD`, any
 //! colour mask, one colour buffer. Per span they evaluate depth from its plane, test
 //! it (early: nothing else can discard a fragment in these states, so the colour of a
@@ -36,12 +38,12 @@ use crate::state::fragment::CompareFunc;
 /// Shades the covered pixels (mask bit `8·ly + lx`) of the block at (bx, by).
 pub type BlockShader = fn(&mut RenderTarget, &FragmentState, &Triangle, usize, usize, u64);
 
-/// The depth test a fast loop is specialised for.
+/// The depth test a fast loop is specialised for: off, or on (any of the eight
+/// functions, read per block as three lane masks) with or without writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FastDepth {
     Off,
-    Less { write: bool },
-    Lequal { write: bool },
+    Test { write: bool },
 }
 
 /// The loop a draw's triangles are shaded with, decided once per draw.
@@ -57,12 +59,10 @@ impl Kernel {
         let ops = &state.ops;
         let plain_color = state.phong.is_none() && state.fog.is_none() && !state.color_sum;
         let one_buffer = state.front != state.back;
-        let depth = match ops.depth {
-            None => Some(FastDepth::Off),
-            Some(d) if d.func == CompareFunc::Less => Some(FastDepth::Less { write: d.write }),
-            Some(d) if d.func == CompareFunc::Lequal => Some(FastDepth::Lequal { write: d.write }),
-            Some(_) => None,
-        };
+        let depth = Some(match ops.depth {
+            None => FastDepth::Off,
+            Some(d) => FastDepth::Test { write: d.write },
+        });
         let blend = match ops.color {
             ColorOp::Replace => Some(false),
             ColorOp::Blend(b) if is_source_alpha_blend(&b) => Some(true),
@@ -92,16 +92,12 @@ impl Kernel {
             ($($source:ident),*) => {
                 match (source, depth, blend) {
                     $(
-                        ($source, FastDepth::Off, false) => fast_block::<$source, DEPTH_OFF, false, false>,
-                        ($source, FastDepth::Off, true) => fast_block::<$source, DEPTH_OFF, false, true>,
-                        ($source, FastDepth::Less { write: false }, false) => fast_block::<$source, DEPTH_LESS, false, false>,
-                        ($source, FastDepth::Less { write: false }, true) => fast_block::<$source, DEPTH_LESS, false, true>,
-                        ($source, FastDepth::Less { write: true }, false) => fast_block::<$source, DEPTH_LESS, true, false>,
-                        ($source, FastDepth::Less { write: true }, true) => fast_block::<$source, DEPTH_LESS, true, true>,
-                        ($source, FastDepth::Lequal { write: false }, false) => fast_block::<$source, DEPTH_LEQUAL, false, false>,
-                        ($source, FastDepth::Lequal { write: false }, true) => fast_block::<$source, DEPTH_LEQUAL, false, true>,
-                        ($source, FastDepth::Lequal { write: true }, false) => fast_block::<$source, DEPTH_LEQUAL, true, false>,
-                        ($source, FastDepth::Lequal { write: true }, true) => fast_block::<$source, DEPTH_LEQUAL, true, true>,
+                        ($source, FastDepth::Off, false) => fast_block::<$source, false, false, false>,
+                        ($source, FastDepth::Off, true) => fast_block::<$source, false, false, true>,
+                        ($source, FastDepth::Test { write: false }, false) => fast_block::<$source, true, false, false>,
+                        ($source, FastDepth::Test { write: false }, true) => fast_block::<$source, true, false, true>,
+                        ($source, FastDepth::Test { write: true }, false) => fast_block::<$source, true, true, false>,
+                        ($source, FastDepth::Test { write: true }, true) => fast_block::<$source, true, true, true>,
                     )*
                     _ => general_block,
                 }
@@ -128,13 +124,10 @@ fn is_source_alpha_blend(b: &Blend) -> bool {
     *b == Blend { constant: b.constant, ..Blend::source_alpha_over() }
 }
 
-// Colour sources and depth tests as const parameters of the fast loop.
+// Colour sources as const parameters of the fast loop.
 const FLAT: u8 = 0;
 const AFFINE: u8 = 1;
 const PERSPECTIVE: u8 = 2;
-const DEPTH_OFF: u8 = 0;
-const DEPTH_LESS: u8 = 1;
-const DEPTH_LEQUAL: u8 = 2;
 
 /// Every state: each covered pixel through the per-fragment path of `fragment`.
 fn general_block(t: &mut RenderTarget, s: &FragmentState, tri: &Triangle, bx: usize, by: usize, mask: u64) {
@@ -189,7 +182,7 @@ impl BlockPlane {
 /// The fast loops, one function per specialisation. On x86-64 each also has an AVX2
 /// form (the same code compiled for 256-bit lanes, picked at run time; no FMA, so the
 /// arithmetic is the same), see [`Kernel::shader`].
-fn fast_block<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const BLEND: bool>(
+fn fast_block<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool>(
     t: &mut RenderTarget,
     s: &FragmentState,
     tri: &Triangle,
@@ -218,7 +211,7 @@ fn avx2() -> bool {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn fast_block_avx2<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const BLEND: bool>(
+unsafe fn fast_block_avx2<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool>(
     t: &mut RenderTarget,
     s: &FragmentState,
     tri: &Triangle,
@@ -266,7 +259,7 @@ fn halves(lanes: &U32s) -> ([u32; SPAN_WIDTH], [u32; SPAN_WIDTH]) {
 /// (the last columns or rows of a window whose size is not a multiple of 8) goes to the
 /// general loop, which draws the same pixels.
 #[inline(always)]
-fn fast_block_body<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const BLEND: bool>(
+fn fast_block_body<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool>(
     t: &mut RenderTarget,
     s: &FragmentState,
     tri: &Triangle,
@@ -277,14 +270,27 @@ fn fast_block_body<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const B
     let (width, y0) = (t.width, t.y0);
     let block_start = (by - y0) * width + bx;
     // A 32-bit depth buffer quantizes beyond what the lanes' conversion holds.
-    let depth_in_lanes = DEPTH == DEPTH_OFF || t.depth.as_ref().is_none_or(|d| d.max <= 0xFF_FFFF);
+    let depth_in_lanes = !DEPTH || t.depth.as_ref().is_none_or(|d| d.max <= 0xFF_FFFF);
     if bx + BLOCK > width || !depth_in_lanes {
         return general_block(t, s, tri, bx, by, mask);
     }
     let keep = s.keep_mask;
     let RenderTarget { front, back, depth, .. } = t;
     let Some(color) = (if s.front { Some(&mut **front) } else { back.as_deref_mut() }) else { return };
-    let depth = depth.as_mut().filter(|_| DEPTH != DEPTH_OFF);
+    let depth = depth.as_mut().filter(|_| DEPTH);
+    // The depth function as the outcomes it accepts: less, equal, greater.
+    let accepts = |outcome: bool| 0u32.wrapping_sub(outcome as u32);
+    let [less, equal, greater] = match s.ops.depth.map(|d| d.func).unwrap_or(CompareFunc::Always) {
+        CompareFunc::Never => [false, false, false],
+        CompareFunc::Less => [true, false, false],
+        CompareFunc::Equal => [false, true, false],
+        CompareFunc::Lequal => [true, true, false],
+        CompareFunc::Greater => [false, false, true],
+        CompareFunc::NotEqual => [true, false, true],
+        CompareFunc::Gequal => [false, true, true],
+        CompareFunc::Always => [true, true, true],
+    }
+    .map(accepts);
     // The block above is shaded next in this column of the tile: start loading its rows.
     // A block's rows are far apart in memory, too short for the hardware to see a stream.
     prefetch_rows(color, block_start + BLOCK * width, width);
@@ -323,9 +329,9 @@ fn fast_block_body<const SOURCE: u8, const DEPTH: u8, const WRITE: bool, const B
             let quantized = lanes::quantize_depth(&z.at(r), *max);
             let stored = join(rows[2 * r], rows[2 * r + 1]);
             for l in 0..LANES {
-                let passes =
-                    if DEPTH == DEPTH_LESS { quantized[l] < stored[l] } else { quantized[l] <= stored[l] };
-                pass[l] &= 0u32.wrapping_sub(passes as u32);
+                let (z, d) = (quantized[l], stored[l]);
+                let passes = (less & accepts(z < d)) | (equal & accepts(z == d)) | (greater & accepts(z > d));
+                pass[l] &= passes;
             }
             if pass == [0; LANES] {
                 continue;
@@ -445,10 +451,23 @@ mod tests {
             ],
         ];
         let bounds = PixelRect { x0: 1, y0: 0, x1: 36, y1: 29 };
+        // The first triangle's own depths are in the buffer already, so that EQUAL,
+        // LEQUAL and GEQUAL meet equal depths.
+        {
+            let t = &tris[0];
+            let tri = Triangle::new([&t[0], &t[1], &t[2]], 0, None, true, bounds).unwrap();
+            let depth_only = FragmentState::new([false; 4], true, false).with_ops(FragmentOps {
+                depth: Some(DepthTest { func: CompareFunc::Always, write: true }),
+                ..FragmentOps::default()
+            });
+            let mut target = start.target();
+            tri.walk(None, |bx, by, mask| general_block(&mut target, &depth_only, &tri, bx, by, mask));
+        }
         let mut results = Vec::new();
         for fast in [true, false] {
             let mut fb = start.clone();
-            for t in &tris {
+            // Twice over: the second pass meets the depths the first wrote.
+            for t in tris.iter().chain(&tris) {
                 let provoking = t[2].varyings;
                 let flat = flat.then_some((&provoking, slot::FOG));
                 let count = if fast { kernel.varyings_needed(slot::FOG + 1) } else { slot::FOG + 1 };
@@ -469,9 +488,11 @@ mod tests {
             }
             results.push((fb.front.clone(), fb.depth.as_ref().unwrap().values.clone()));
         }
-        assert!(results[0].0 == results[1].0, "colour differs");
-        assert!(results[0].1 == results[1].1, "depth differs");
-        assert_ne!(results[0].0, start.front, "nothing drawn");
+        assert!(results[0].0 == results[1].0, "colour differs: {state:?}");
+        assert!(results[0].1 == results[1].1, "depth differs: {state:?}");
+        if state.ops.depth.is_none_or(|d| d.func == CompareFunc::Always) {
+            assert_ne!(results[0].0, start.front, "nothing drawn");
+        }
     }
 
     fn state(depth: Option<DepthTest>, blend: bool, mask: [bool; 4]) -> FragmentState {
@@ -481,14 +502,12 @@ mod tests {
 
     #[test]
     fn fast_loops_draw_what_the_general_loop_draws() {
-        let depths = [
-            None,
-            Some(DepthTest { func: CompareFunc::Less, write: true }),
-            Some(DepthTest { func: CompareFunc::Less, write: false }),
-            Some(DepthTest { func: CompareFunc::Lequal, write: true }),
-            Some(DepthTest { func: CompareFunc::Lequal, write: false }),
-        ];
-        for depth in depths {
+        use CompareFunc::*;
+        let funcs = [Never, Less, Equal, Lequal, Greater, NotEqual, Gequal, Always];
+        let depths: Vec<_> = std::iter::once(None)
+            .chain(funcs.iter().flat_map(|&func| [true, false].map(|write| Some(DepthTest { func, write }))))
+            .collect();
+        for &depth in &depths {
             for blend in [false, true] {
                 for flat in [false, true] {
                     same_pixels(&state(depth, blend, [true; 4]), flat);
@@ -503,7 +522,21 @@ mod tests {
         let fast = state(None, false, [true; 4]);
         assert_eq!(Kernel::select(&fast), Kernel::Fast { depth: FastDepth::Off, blend: false });
         let greater = state(Some(DepthTest { func: CompareFunc::Greater, write: true }), false, [true; 4]);
-        assert_eq!(Kernel::select(&greater), Kernel::General);
+        assert_eq!(
+            Kernel::select(&greater),
+            Kernel::Fast { depth: FastDepth::Test { write: true }, blend: false }
+        );
+        let alpha_tested = FragmentState {
+            ops: FragmentOps {
+                alpha: Some(crate::pipeline::fragment_ops::AlphaTest {
+                    func: CompareFunc::Greater,
+                    reference: 9,
+                }),
+                ..fast.ops
+            },
+            ..fast.clone()
+        };
+        assert_eq!(Kernel::select(&alpha_tested), Kernel::General);
         assert_eq!(Kernel::select(&fast.clone().with_coloring(true, None)), Kernel::General);
         let both = FragmentState { back: true, ..fast.clone() };
         assert_eq!(Kernel::select(&both), Kernel::General);
