@@ -1,22 +1,23 @@
 //! The fragment core: shades the 8×8 blocks the triangle rasterizer produces as spans
-//! of two 2×2 quads (`lanes`), with a loop chosen once per draw.
+//! of four 2×2 quads (`lanes`), with a loop chosen once per draw.
 //!
 //! **What it holds.** [`Kernel`] is the per-draw decision, plain data kept in the
 //! draw's `RasterState`: either one of the *fast* loops, specialised (monomorphised) over
-//! the colour source, the depth test and writes, and blending, or the *general* loop.
-//! A [`BlockShader`] is the function a triangle's blocks go to, picked per triangle from
-//! the kernel and the triangle's colour source (flat, affine or perspective-correct).
+//! the colour source, the depth test and writes, blending and fog, or the *general*
+//! loop. A [`BlockShader`] is the function a triangle's blocks go to, picked per
+//! triangle from the kernel and the triangle's colour source (flat, affine or
+//! perspective-correct).
 //!
-//! **Fast loops** (one 8×2 span of four quads at a time, `lanes`) cover the common
-//! state with no per-fragment branch on state: primary colour only (no colour sum, fog,
-//! Phong shading, alpha or stencil test), depth test off or on with any function (read
-//! once per block as the outcomes it accepts) on a 16- or 24-bit buffer, with or
-//! without writes,
-//! blending off or `GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA` with `GL_FUNC_ADD`, any
-//! colour mask, one colour buffer. Per span they evaluate depth from its plane, test
-//! it (early: nothing else can discard a fragment in these states, so the colour of a
-//! span that fails is never computed), write it, evaluate the colour planes with one
-//! reciprocal per lane, convert, blend and store through the colour mask. All in lanes.
+//! **Fast loops** (one 8×2 span at a time, `lanes`) cover the common state with no
+//! per-fragment branch on state: the primary colour (no colour sum, Phong shading,
+//! alpha or stencil test), fog of any equation (§3.10), the depth test off or on with
+//! any function (read once per block as the outcomes it accepts) on a 16- or 24-bit
+//! buffer, with or without writes, blending off or `GL_SRC_ALPHA,
+//! GL_ONE_MINUS_SRC_ALPHA` with `GL_FUNC_ADD`, any colour mask, one colour buffer. Per
+//! span they evaluate depth from its plane, test it (early: nothing else can discard a
+//! fragment in these states, so the colour of a span that fails is never computed),
+//! write it, evaluate the colour planes with one reciprocal per lane, fog, convert,
+//! blend and store through the colour mask. All in lanes.
 //!
 //! **The general loop** runs every other state through the per-fragment operations of
 //! `fragment` (GL 2.1 §3.9–§4.1), one covered lane at a time, with the same varyings
@@ -50,14 +51,14 @@ pub enum FastDepth {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kernel {
     General,
-    Fast { depth: FastDepth, blend: bool },
+    Fast { depth: FastDepth, blend: bool, fog: bool },
 }
 
 impl Kernel {
     /// The fastest loop that is exact for `state`.
     pub fn select(state: &FragmentState) -> Kernel {
         let ops = &state.ops;
-        let plain_color = state.phong.is_none() && state.fog.is_none() && !state.color_sum;
+        let plain_color = state.phong.is_none() && !state.color_sum;
         let one_buffer = state.front != state.back;
         let depth = Some(match ops.depth {
             None => FastDepth::Off,
@@ -69,49 +70,64 @@ impl Kernel {
             _ => None,
         };
         match (plain_color && one_buffer && ops.alpha.is_none() && ops.stencil.is_none(), depth, blend) {
-            (true, Some(depth), Some(blend)) => Kernel::Fast { depth, blend },
+            (true, Some(depth), Some(blend)) => Kernel::Fast { depth, blend, fog: state.fog.is_some() },
             _ => Kernel::General,
         }
     }
 
     /// How many varyings a triangle's set-up must give planes for: the fast loops read
-    /// the primary colour only.
+    /// the primary colour, and the fog coordinate under fog.
     pub fn varyings_needed(&self, varying_count: usize) -> usize {
         match self {
             Kernel::General => varying_count,
-            Kernel::Fast { .. } => varying_count.min(slot::COLOR + 4),
+            Kernel::Fast { fog: false, .. } => varying_count.min(slot::COLOR + 4),
+            Kernel::Fast { fog: true, .. } => varying_count.min(slot::FOG + 1),
         }
     }
 
     /// The block shader for a triangle of this draw.
     pub fn shader(&self, triangle: &Triangle) -> BlockShader {
-        let (Kernel::Fast { depth, blend }, Some(source)) = (*self, fast_source(triangle)) else {
-            return general_block;
+        let Kernel::Fast { depth, blend, fog } = *self else { return general_block };
+        let Some(source) = fast_source(triangle, fog) else { return general_block };
+        let (test, write) = match depth {
+            FastDepth::Off => (false, false),
+            FastDepth::Test { write } => (true, write),
         };
-        macro_rules! pick {
-            ($($source:ident),*) => {
-                match (source, depth, blend) {
-                    $(
-                        ($source, FastDepth::Off, false) => fast_block::<$source, false, false, false>,
-                        ($source, FastDepth::Off, true) => fast_block::<$source, false, false, true>,
-                        ($source, FastDepth::Test { write: false }, false) => fast_block::<$source, true, false, false>,
-                        ($source, FastDepth::Test { write: false }, true) => fast_block::<$source, true, false, true>,
-                        ($source, FastDepth::Test { write: true }, false) => fast_block::<$source, true, true, false>,
-                        ($source, FastDepth::Test { write: true }, true) => fast_block::<$source, true, true, true>,
-                    )*
-                    _ => general_block,
-                }
-            };
+        match source {
+            FLAT => pick_depth::<FLAT>(test, write, blend, fog),
+            AFFINE => pick_depth::<AFFINE>(test, write, blend, fog),
+            _ => pick_depth::<PERSPECTIVE>(test, write, blend, fog),
         }
-        pick!(FLAT, AFFINE, PERSPECTIVE)
     }
 }
 
-/// The colour source a fast loop takes a triangle's colour from, if it can.
-fn fast_source(triangle: &Triangle) -> Option<u8> {
+// The specialisations, picked one parameter at a time.
+fn pick_depth<const SOURCE: u8>(test: bool, write: bool, blend: bool, fog: bool) -> BlockShader {
+    match (test, write) {
+        (false, _) => pick_blend::<SOURCE, false, false>(blend, fog),
+        (true, false) => pick_blend::<SOURCE, true, false>(blend, fog),
+        (true, true) => pick_blend::<SOURCE, true, true>(blend, fog),
+    }
+}
+
+fn pick_blend<const SOURCE: u8, const DEPTH: bool, const WRITE: bool>(blend: bool, fog: bool) -> BlockShader {
+    match (blend, fog) {
+        (false, false) => fast_block::<SOURCE, DEPTH, WRITE, false, false>,
+        (false, true) => fast_block::<SOURCE, DEPTH, WRITE, false, true>,
+        (true, false) => fast_block::<SOURCE, DEPTH, WRITE, true, false>,
+        (true, true) => fast_block::<SOURCE, DEPTH, WRITE, true, true>,
+    }
+}
+
+/// The colour source a fast loop takes a triangle's colour from, if it can (under fog
+/// it also needs the fog coordinate's plane, which flat shading never replaces).
+fn fast_source(triangle: &Triangle, fog: bool) -> Option<u8> {
     let whole_color = slot::COLOR + 4;
+    if fog && triangle.varying_count <= slot::FOG {
+        return None;
+    }
     match (&triangle.flat, triangle.inv_w) {
-        (Some((_, n)), _) => (*n >= whole_color).then_some(FLAT),
+        (Some((_, n)), _) => (*n >= whole_color && (!fog || *n <= slot::FOG)).then_some(FLAT),
         _ if triangle.varying_count < whole_color => None,
         (None, None) => Some(AFFINE),
         (None, Some(_)) => Some(PERSPECTIVE),
@@ -182,7 +198,7 @@ impl BlockPlane {
 /// The fast loops, one function per specialisation. On x86-64 each also has an AVX2
 /// form (the same code compiled for 256-bit lanes, picked at run time; no FMA, so the
 /// arithmetic is the same), see [`Kernel::shader`].
-fn fast_block<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool>(
+fn fast_block<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool, const FOG: bool>(
     t: &mut RenderTarget,
     s: &FragmentState,
     tri: &Triangle,
@@ -193,9 +209,9 @@ fn fast_block<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEN
     #[cfg(target_arch = "x86_64")]
     if avx2() {
         // SAFETY: the CPU has AVX2 (checked at run time).
-        return unsafe { fast_block_avx2::<SOURCE, DEPTH, WRITE, BLEND>(t, s, tri, bx, by, mask) };
+        return unsafe { fast_block_avx2::<SOURCE, DEPTH, WRITE, BLEND, FOG>(t, s, tri, bx, by, mask) };
     }
-    fast_block_body::<SOURCE, DEPTH, WRITE, BLEND>(t, s, tri, bx, by, mask)
+    fast_block_body::<SOURCE, DEPTH, WRITE, BLEND, FOG>(t, s, tri, bx, by, mask)
 }
 
 /// Whether the CPU has AVX2 (detected once; `MINIGL_NO_AVX2` in the environment
@@ -211,7 +227,13 @@ fn avx2() -> bool {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn fast_block_avx2<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool>(
+unsafe fn fast_block_avx2<
+    const SOURCE: u8,
+    const DEPTH: bool,
+    const WRITE: bool,
+    const BLEND: bool,
+    const FOG: bool,
+>(
     t: &mut RenderTarget,
     s: &FragmentState,
     tri: &Triangle,
@@ -219,7 +241,7 @@ unsafe fn fast_block_avx2<const SOURCE: u8, const DEPTH: bool, const WRITE: bool
     by: usize,
     mask: u64,
 ) {
-    fast_block_body::<SOURCE, DEPTH, WRITE, BLEND>(t, s, tri, bx, by, mask)
+    fast_block_body::<SOURCE, DEPTH, WRITE, BLEND, FOG>(t, s, tri, bx, by, mask)
 }
 
 /// A block's rows, each exactly eight elements (no bounds checks in the loops), from
@@ -259,7 +281,13 @@ fn halves(lanes: &U32s) -> ([u32; SPAN_WIDTH], [u32; SPAN_WIDTH]) {
 /// (the last columns or rows of a window whose size is not a multiple of 8) goes to the
 /// general loop, which draws the same pixels.
 #[inline(always)]
-fn fast_block_body<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool>(
+fn fast_block_body<
+    const SOURCE: u8,
+    const DEPTH: bool,
+    const WRITE: bool,
+    const BLEND: bool,
+    const FOG: bool,
+>(
     t: &mut RenderTarget,
     s: &FragmentState,
     tri: &Triangle,
@@ -307,16 +335,24 @@ fn fast_block_body<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const
         },
         None => None,
     };
-    // A flat colour is converted once per block.
-    let flat = match &tri.flat {
-        Some((v, _)) if SOURCE == FLAT => bytemuck::cast([v[0], v[1], v[2], v[3]].map(to_unorm8)),
-        _ => 0u32,
+    // A flat colour is converted once per block (unless fog changes it per fragment).
+    let flat_rgba = match &tri.flat {
+        Some((v, _)) if SOURCE == FLAT => [v[0], v[1], v[2], v[3]],
+        _ => [0.0; 4],
     };
+    let flat: u32 = bytemuck::cast(flat_rgba.map(to_unorm8));
+    let fog = if FOG { s.fog } else { None };
     let (fx0, fy0) = tri.offsets(bx, by);
     let z = BlockPlane::new(&tri.z, fx0, fy0);
+    let fog_plane = fog.map(|_| BlockPlane::new(&tri.varyings[slot::FOG], fx0, fy0));
     let smooth = |k: usize| BlockPlane::new(&tri.varyings[slot::COLOR + k], fx0, fy0);
     let rgba = (SOURCE != FLAT).then(|| [smooth(0), smooth(1), smooth(2), smooth(3)]);
-    let inv_w = (SOURCE == PERSPECTIVE).then(|| BlockPlane::new(&tri.inv_w.unwrap_or_default(), fx0, fy0));
+    // 1/w divides the colours of a perspective triangle, and under fog the fog
+    // coordinate of any triangle with unequal w (a flat one's too).
+    let inv_w = match tri.inv_w {
+        Some(p) if SOURCE == PERSPECTIVE || (FOG && SOURCE == FLAT) => Some(BlockPlane::new(&p, fx0, fy0)),
+        _ => None,
+    };
     for r in 0..BLOCK / 2 {
         let covered = (mask >> (2 * r * BLOCK)) as u16;
         if covered == 0 {
@@ -345,18 +381,42 @@ fn fast_block_body<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const
                 (*rows[2 * r], *rows[2 * r + 1]) = halves(&new);
             }
         }
-        let src: U32s = match &rgba {
-            None => [flat; LANES],
-            Some([pr, pg, pb, pa]) => {
-                let (mut red, mut green, mut blue, mut alpha) = (pr.at(r), pg.at(r), pb.at(r), pa.at(r));
+        let src: U32s = match (&rgba, fog) {
+            (None, None) => [flat; LANES],
+            _ => {
+                let (mut red, mut green, mut blue, mut alpha) = match &rgba {
+                    Some([pr, pg, pb, pa]) => (pr.at(r), pg.at(r), pb.at(r), pa.at(r)),
+                    None => (
+                        [flat_rgba[0]; LANES],
+                        [flat_rgba[1]; LANES],
+                        [flat_rgba[2]; LANES],
+                        [flat_rgba[3]; LANES],
+                    ),
+                };
+                let mut fog_coordinate = fog_plane.as_ref().map(|p| p.at(r));
                 if let Some(inv_w) = &inv_w {
                     let inv_w = inv_w.at(r);
                     for l in 0..LANES {
                         let w = 1.0 / inv_w[l];
-                        red[l] *= w;
-                        green[l] *= w;
-                        blue[l] *= w;
-                        alpha[l] *= w;
+                        if SOURCE == PERSPECTIVE {
+                            red[l] *= w;
+                            green[l] *= w;
+                            blue[l] *= w;
+                            alpha[l] *= w;
+                        }
+                        if let Some(c) = &mut fog_coordinate {
+                            c[l] *= w;
+                        }
+                    }
+                }
+                // GL 2.1 §3.10, as `fragment::shade`: the factor of the coordinate, then
+                // C′ = f·C + (1 − f)·C_f on red, green and blue.
+                if let (Some(fog), Some(c)) = (&fog, &fog_coordinate) {
+                    for l in 0..LANES {
+                        let f = fog.equation.factor(c[l]);
+                        red[l] = f * red[l] + (1.0 - f) * fog.color[0];
+                        green[l] = f * green[l] + (1.0 - f) * fog.color[1];
+                        blue[l] = f * blue[l] + (1.0 - f) * fog.color[2];
                     }
                 }
                 lanes::pack(
@@ -405,6 +465,7 @@ fn prefetch_rows<T>(buf: &[T], start: usize, width: usize) {
 mod tests {
     use super::*;
     use crate::pipeline::clear::PixelRect;
+    use crate::pipeline::fragment::{Fog, FogEquation};
     use crate::pipeline::fragment_ops::{DepthTest, FragmentOps};
     use crate::pipeline::framebuffer::{Framebuffer, FramebufferConfig};
     use crate::pipeline::viewport::WindowVertex;
@@ -414,6 +475,7 @@ mod tests {
         let mut varyings = [0.0; MAX_VARYINGS];
         varyings[..4].copy_from_slice(&rgba);
         varyings[slot::SECONDARY_COLOR] = 0.3;
+        varyings[slot::FOG] = x * 0.25 - 1.0;
         WindowVertex { x, y, z, inv_w, varyings, edge_flag: true }
     }
 
@@ -473,7 +535,7 @@ mod tests {
                 let count = if fast { kernel.varyings_needed(slot::FOG + 1) } else { slot::FOG + 1 };
                 let tri = Triangle::new([&t[0], &t[1], &t[2]], count, flat, true, bounds).unwrap();
                 assert_eq!(
-                    fast_source(&tri),
+                    fast_source(&tri, state.fog.is_some()),
                     Some(if flat.is_some() {
                         FLAT
                     } else if tri.inv_w.is_some() {
@@ -515,16 +577,33 @@ mod tests {
             }
         }
         same_pixels(&state(depths[1], true, [true, false, true, false]), false);
+        // Fog, each equation, flat and smooth, blended or not.
+        let equations = [
+            FogEquation::linear(-0.5, 6.0),
+            FogEquation::linear(3.0, 3.0),
+            FogEquation::Exp { density: 0.3 },
+            FogEquation::Exp2 { density: 0.25 },
+        ];
+        for equation in equations {
+            for (depth, blend) in [(None, false), (depths[3], true), (depths[5], false)] {
+                for flat in [false, true] {
+                    let fog = Some(Fog { equation, color: [0.9, 0.4, 0.1] });
+                    let fogged = state(depth, blend, [true; 4]).with_coloring(false, fog);
+                    assert!(matches!(Kernel::select(&fogged), Kernel::Fast { fog: true, .. }));
+                    same_pixels(&fogged, flat);
+                }
+            }
+        }
     }
 
     #[test]
     fn states_beyond_the_fast_loops_take_the_general_one() {
         let fast = state(None, false, [true; 4]);
-        assert_eq!(Kernel::select(&fast), Kernel::Fast { depth: FastDepth::Off, blend: false });
+        assert_eq!(Kernel::select(&fast), Kernel::Fast { depth: FastDepth::Off, blend: false, fog: false });
         let greater = state(Some(DepthTest { func: CompareFunc::Greater, write: true }), false, [true; 4]);
         assert_eq!(
             Kernel::select(&greater),
-            Kernel::Fast { depth: FastDepth::Test { write: true }, blend: false }
+            Kernel::Fast { depth: FastDepth::Test { write: true }, blend: false, fog: false }
         );
         let alpha_tested = FragmentState {
             ops: FragmentOps {
