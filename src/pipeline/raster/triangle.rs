@@ -161,7 +161,7 @@ impl Edge {
     }
 
     /// The least and greatest `E + bias` over the pixel centres of the block at (x, y).
-    #[inline]
+    #[inline(always)]
     fn range_over_block(&self, x: i64, y: i64) -> (i64, i64) {
         let e = self.at(x, y) + self.bias;
         let span = (BLOCK - 1) as i64;
@@ -171,7 +171,7 @@ impl Edge {
 
     /// The coverage bits of this edge over rows `rows` of the block at (x, y), whose
     /// `E + bias` runs from `lo` to `hi` ([`Edge::range_over_block`]).
-    #[inline]
+    #[inline(always)]
     fn mask_over_block(&self, x: i64, y: i64, lo: i64, hi: i64, rows: std::ops::Range<usize>) -> u64 {
         let corner = self.at(x, y) + self.bias;
         // Every value over the block lies in [lo, hi]; when that is narrower than 2^31
@@ -239,14 +239,17 @@ impl Triangle {
         front_facing: bool,
         bounds: PixelRect,
     ) -> Option<Self> {
-        let p = v.map(|v| (snap(v.x()), snap(v.y())));
+        // Plain array expressions: `[T; 3]::map` is not always inlined, and this runs
+        // once per triangle and tile.
+        let snapped = |v: &V| (snap(v.x()), snap(v.y()));
+        let p = [snapped(v[0]), snapped(v[1]), snapped(v[2])];
         let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
         if area == 0 {
             return None;
         }
         // Walk a counter-clockwise order so "inside" is E > 0 on every edge.
         let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
-        let (p, v) = (order.map(|i| p[i]), order.map(|i| v[i]));
+        let (p, v) = ([p[order[0]], p[order[1]], p[order[2]]], [v[order[0]], v[order[1]], v[order[2]]]);
 
         // Pixel box of the triangle, clipped to `bounds` (centres at x + ½).
         let min_x = p[0].0.min(p[1].0).min(p[2].0);
@@ -267,7 +270,7 @@ impl Triangle {
 
         // Edge i runs from p[i] to p[i+1]. The tie rule is a bias: E + bias > 0 with
         // bias 1 on bottom-left edges (E ≥ 0) and 0 otherwise.
-        let edges = [0, 1, 2].map(|i| {
+        let edge = |i: usize| {
             let (a, b) = (p[i], p[(i + 1) % 3]);
             let (dx, dy) = (b.0 - a.0, b.1 - a.1);
             Edge {
@@ -276,7 +279,8 @@ impl Triangle {
                 step_y: dx << SUBPIXEL_BITS,
                 bias: is_bottom_left(dx, dy) as i64,
             }
-        });
+        };
+        let edges = [edge(0), edge(1), edge(2)];
 
         // Planes over offsets from the origin pixel, in pixel units relative to p[0].
         let origin = (p[0].0 >> SUBPIXEL_BITS, p[0].1 >> SUBPIXEL_BITS);
@@ -290,16 +294,17 @@ impl Triangle {
             let dy = (d2 * x1r - d1 * x2r) * inv_area;
             Plane { c: (a[0] + dx * centre.0 + dy * centre.1) as f32, dx: dx as f32, dy: dy as f32 }
         };
-        let z = plane(v.map(|v| v.z() as f64));
+        let each = |f: &dyn Fn(&V) -> f64| [f(v[0]), f(v[1]), f(v[2])];
+        let z = plane(each(&|v| v.z() as f64));
         let affine = v[0].inv_w() == v[1].inv_w() && v[0].inv_w() == v[2].inv_w();
-        let inv_w = (!affine).then(|| plane(v.map(|v| v.inv_w() as f64)));
+        let inv_w = (!affine).then(|| plane(each(&|v| v.inv_w() as f64)));
         let varying_count = count.min(MAX_VARYINGS);
         let mut varyings = [Plane::default(); MAX_VARYINGS];
         for (k, out) in varyings.iter_mut().enumerate().take(varying_count) {
             *out = if affine {
-                plane(v.map(|v| v.varying(k) as f64))
+                plane(each(&|v| v.varying(k) as f64))
             } else {
-                plane(v.map(|v| v.varying(k) as f64 * v.inv_w() as f64))
+                plane(each(&|v| v.varying(k) as f64 * v.inv_w() as f64))
             };
         }
         Some(Triangle {
