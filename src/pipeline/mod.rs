@@ -5,9 +5,11 @@
 //! divide + viewport + cull → setup → raster → fragment → per-fragment ops →
 //! framebuffer. `draw::run` is that order up to set-up, one stage per file; set-up hands
 //! its primitives to a rasterizer back end (`backend`: at once, the reference; or
-//! `bins`: sorted into tiles and rasterized at the next flush point, bit-identical),
-//! whose fragments go through the fragment stage (`fragment`) and the per-fragment
-//! operations (`fragment_ops`).
+//! `bins`: sorted into tiles and rasterized at the next flush point, bit-identical).
+//! Triangles' blocks go to the fragment core (`quad`, in lanes of `lanes`), which runs
+//! a fast loop specialised for the draw or the general one; the general loop, lines and
+//! points go fragment by fragment through the fragment stage (`fragment`) and the
+//! per-fragment operations (`fragment_ops`).
 
 pub mod accum;
 pub mod assembly;

@@ -1,6 +1,8 @@
 //! Rasterization (GL 2.1 §3): primitives in window coordinates become fragments.
 //!
-//! Every rasterizer here samples at pixel centres (x + ½, y + ½) and hands each
+//! Every rasterizer here samples at pixel centres (x + ½, y + ½). Triangles are set up
+//! once and hand 8×8 blocks of coverage to the fragment core (`pipeline::quad`), which
+//! evaluates depth and varyings from the triangle's planes; lines and points hand each
 //! fragment to a sink with its window position, depth and perspective-correct varyings.
 //! The `bounds` rectangle (scissor box ∩ framebuffer, already resolved) limits where
 //! fragments may appear, so nothing outside the window is ever produced.
