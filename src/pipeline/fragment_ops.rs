@@ -242,6 +242,17 @@ impl Blend {
         }
     }
 
+    /// `glBlendFunc(GL_ONE, GL_ONE)` with `GL_FUNC_ADD`: additive blending.
+    pub fn additive() -> Blend {
+        Blend {
+            src_rgb: BlendFactor::One,
+            dst_rgb: BlendFactor::One,
+            src_alpha: BlendFactor::One,
+            dst_alpha: BlendFactor::One,
+            ..Blend::source_alpha_over()
+        }
+    }
+
     /// Whether blending with these factors and equations leaves the source as it is.
     pub fn is_identity(&self) -> bool {
         let passes_source = |e: BlendEquation, s: BlendFactor, d: BlendFactor| {

@@ -102,6 +102,24 @@ pub fn blend_src_alpha(src: &U32s, dst: &U32s) -> U32s {
     out
 }
 
+/// Additive blending, `GL_ONE, GL_ONE` with `GL_FUNC_ADD` (GL 2.1 §4.1.8), of packed
+/// pixels: each channel min(s + d, 255), exactly what the general path's float blend
+/// gives (its (s + d) / 255 is within 10⁻⁴ of the exact value, far from a rounding tie,
+/// and clamps to 1 above 255), as a test below checks.
+#[inline(always)]
+pub fn blend_additive(src: &U32s, dst: &U32s) -> U32s {
+    let mut out = [0u32; LANES];
+    for l in 0..LANES {
+        let mut pixel = 0;
+        for shift in CHANNEL_SHIFT {
+            let sum = (src[l] >> shift & 0xFF) + (dst[l] >> shift & 0xFF);
+            pixel |= sum.min(255) << shift;
+        }
+        out[l] = pixel;
+    }
+    out
+}
+
 /// Lane-wise select: `a` where `pass` is all ones, `b` where it is zero.
 #[inline(always)]
 pub fn select(pass: &U32s, a: &U32s, b: &U32s) -> U32s {
@@ -197,6 +215,25 @@ mod tests {
                 let dst = [d | d << 8 | d << 16 | d << 24; LANES];
                 let got = blend_src_alpha(&src, &dst);
                 assert_eq!(got[0].to_ne_bytes(), float.apply(src[0].to_ne_bytes(), dst[0].to_ne_bytes()));
+            }
+        }
+    }
+
+    #[test]
+    fn integer_additive_blending_equals_the_float_blend_everywhere() {
+        let float = Blend::additive();
+        for s in 0..=255u32 {
+            let src: U32s = [s | (255 - s) << 8 | (s / 2) << 16 | (s ^ 0x5A) << 24; LANES];
+            for d0 in (0..=255u32).step_by(LANES) {
+                let dst: U32s = std::array::from_fn(|l| {
+                    let d = d0 + l as u32;
+                    d | (d / 3) << 8 | (255 - d) << 16 | (d ^ 0xC3) << 24
+                });
+                let got = blend_additive(&src, &dst);
+                for l in 0..LANES {
+                    let want = float.apply(src[l].to_ne_bytes(), dst[l].to_ne_bytes());
+                    assert_eq!(got[l].to_ne_bytes(), want, "src {:08x} dst {:08x}", src[l], dst[l]);
+                }
             }
         }
     }

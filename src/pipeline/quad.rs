@@ -12,8 +12,9 @@
 //! per-fragment branch on state: the primary colour (no colour sum, Phong shading,
 //! alpha or stencil test), fog of any equation (§3.10), the depth test off or on with
 //! any function (read once per block as the outcomes it accepts) on a 16- or 24-bit
-//! buffer, with or without writes, blending off or `GL_SRC_ALPHA,
-//! GL_ONE_MINUS_SRC_ALPHA` with `GL_FUNC_ADD`, any colour mask, one colour buffer. Per
+//! buffer, with or without writes, blending off, `GL_SRC_ALPHA,
+//! GL_ONE_MINUS_SRC_ALPHA` or `GL_ONE, GL_ONE` with `GL_FUNC_ADD`, any colour mask, one
+//! colour buffer. Per
 //! span they evaluate depth from its plane, test it (early: nothing else can discard a
 //! fragment in these states, so the colour of a span that fails is never computed),
 //! write it, evaluate the colour planes with one reciprocal per lane, fog, convert,
@@ -47,11 +48,22 @@ pub enum FastDepth {
     Test { write: bool },
 }
 
+/// The blending a fast loop is specialised for (GL 2.1 §4.1.8, `GL_FUNC_ADD` on
+/// colour and alpha).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FastBlend {
+    Off,
+    /// `GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA`: the source over the destination.
+    SourceAlpha,
+    /// `GL_ONE, GL_ONE`: additive.
+    Additive,
+}
+
 /// The loop a draw's triangles are shaded with, decided once per draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kernel {
     General,
-    Fast { depth: FastDepth, blend: bool, fog: bool },
+    Fast { depth: FastDepth, blend: FastBlend, fog: bool },
 }
 
 impl Kernel {
@@ -65,8 +77,13 @@ impl Kernel {
             Some(d) => FastDepth::Test { write: d.write },
         });
         let blend = match ops.color {
-            ColorOp::Replace => Some(false),
-            ColorOp::Blend(b) if is_source_alpha_blend(&b) => Some(true),
+            ColorOp::Replace => Some(FastBlend::Off),
+            ColorOp::Blend(b) if b == Blend { constant: b.constant, ..Blend::source_alpha_over() } => {
+                Some(FastBlend::SourceAlpha)
+            }
+            ColorOp::Blend(b) if b == Blend { constant: b.constant, ..Blend::additive() } => {
+                Some(FastBlend::Additive)
+            }
             _ => None,
         };
         match (plain_color && one_buffer && ops.alpha.is_none() && ops.stencil.is_none(), depth, blend) {
@@ -102,7 +119,7 @@ impl Kernel {
 }
 
 // The specialisations, picked one parameter at a time.
-fn pick_depth<const SOURCE: u8>(test: bool, write: bool, blend: bool, fog: bool) -> BlockShader {
+fn pick_depth<const SOURCE: u8>(test: bool, write: bool, blend: FastBlend, fog: bool) -> BlockShader {
     match (test, write) {
         (false, _) => pick_blend::<SOURCE, false, false>(blend, fog),
         (true, false) => pick_blend::<SOURCE, true, false>(blend, fog),
@@ -110,12 +127,17 @@ fn pick_depth<const SOURCE: u8>(test: bool, write: bool, blend: bool, fog: bool)
     }
 }
 
-fn pick_blend<const SOURCE: u8, const DEPTH: bool, const WRITE: bool>(blend: bool, fog: bool) -> BlockShader {
+fn pick_blend<const SOURCE: u8, const DEPTH: bool, const WRITE: bool>(
+    blend: FastBlend,
+    fog: bool,
+) -> BlockShader {
     match (blend, fog) {
-        (false, false) => fast_block::<SOURCE, DEPTH, WRITE, false, false>,
-        (false, true) => fast_block::<SOURCE, DEPTH, WRITE, false, true>,
-        (true, false) => fast_block::<SOURCE, DEPTH, WRITE, true, false>,
-        (true, true) => fast_block::<SOURCE, DEPTH, WRITE, true, true>,
+        (FastBlend::Off, false) => fast_block::<SOURCE, DEPTH, WRITE, NO_BLEND, false>,
+        (FastBlend::Off, true) => fast_block::<SOURCE, DEPTH, WRITE, NO_BLEND, true>,
+        (FastBlend::SourceAlpha, false) => fast_block::<SOURCE, DEPTH, WRITE, SOURCE_ALPHA, false>,
+        (FastBlend::SourceAlpha, true) => fast_block::<SOURCE, DEPTH, WRITE, SOURCE_ALPHA, true>,
+        (FastBlend::Additive, false) => fast_block::<SOURCE, DEPTH, WRITE, ADDITIVE, false>,
+        (FastBlend::Additive, true) => fast_block::<SOURCE, DEPTH, WRITE, ADDITIVE, true>,
     }
 }
 
@@ -134,11 +156,10 @@ fn fast_source(triangle: &Triangle, fog: bool) -> Option<u8> {
     }
 }
 
-/// Whether `b` is `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` with `GL_FUNC_ADD`
-/// on colour and alpha (the constant colour is not read then).
-fn is_source_alpha_blend(b: &Blend) -> bool {
-    *b == Blend { constant: b.constant, ..Blend::source_alpha_over() }
-}
+// Blending as a const parameter of the fast loop.
+const NO_BLEND: u8 = 0;
+const SOURCE_ALPHA: u8 = 1;
+const ADDITIVE: u8 = 2;
 
 // Colour sources as const parameters of the fast loop.
 const FLAT: u8 = 0;
@@ -198,7 +219,7 @@ impl BlockPlane {
 /// The fast loops, one function per specialisation. On x86-64 each also has an AVX2
 /// form (the same code compiled for 256-bit lanes, picked at run time; no FMA, so the
 /// arithmetic is the same), see [`Kernel::shader`].
-fn fast_block<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: bool, const FOG: bool>(
+fn fast_block<const SOURCE: u8, const DEPTH: bool, const WRITE: bool, const BLEND: u8, const FOG: bool>(
     t: &mut RenderTarget,
     s: &FragmentState,
     tri: &Triangle,
@@ -231,7 +252,7 @@ unsafe fn fast_block_avx2<
     const SOURCE: u8,
     const DEPTH: bool,
     const WRITE: bool,
-    const BLEND: bool,
+    const BLEND: u8,
     const FOG: bool,
 >(
     t: &mut RenderTarget,
@@ -285,7 +306,7 @@ fn fast_block_body<
     const SOURCE: u8,
     const DEPTH: bool,
     const WRITE: bool,
-    const BLEND: bool,
+    const BLEND: u8,
     const FOG: bool,
 >(
     t: &mut RenderTarget,
@@ -429,13 +450,17 @@ fn fast_block_body<
         };
         let (lower, upper) = color_rows.split_at_mut(2 * r + 1);
         let (lower, upper): (&mut [Rgba8; BLOCK], &mut [Rgba8; BLOCK]) = (lower[2 * r], upper[0]);
-        if !BLEND && keep == 0 && pass == [u32::MAX; LANES] {
+        if BLEND == NO_BLEND && keep == 0 && pass == [u32::MAX; LANES] {
             let (lo, hi) = halves(&src);
             (*lower, *upper) = (bytemuck::cast(lo), bytemuck::cast(hi));
             continue;
         }
         let dst = join(&bytemuck::cast(*lower), &bytemuck::cast(*upper));
-        let src = if BLEND { lanes::blend_src_alpha(&src, &dst) } else { src };
+        let src = match BLEND {
+            SOURCE_ALPHA => lanes::blend_src_alpha(&src, &dst),
+            ADDITIVE => lanes::blend_additive(&src, &dst),
+            _ => src,
+        };
         let mut out = [0u32; LANES];
         for l in 0..LANES {
             let new = (dst[l] & keep) | (src[l] & !keep);
@@ -557,8 +582,12 @@ mod tests {
         }
     }
 
-    fn state(depth: Option<DepthTest>, blend: bool, mask: [bool; 4]) -> FragmentState {
-        let color = if blend { ColorOp::Blend(Blend::source_alpha_over()) } else { ColorOp::Replace };
+    fn state(depth: Option<DepthTest>, blend: FastBlend, mask: [bool; 4]) -> FragmentState {
+        let color = match blend {
+            FastBlend::Off => ColorOp::Replace,
+            FastBlend::SourceAlpha => ColorOp::Blend(Blend::source_alpha_over()),
+            FastBlend::Additive => ColorOp::Blend(Blend::additive()),
+        };
         FragmentState::new(mask, true, false).with_ops(FragmentOps { depth, color, ..FragmentOps::default() })
     }
 
@@ -570,13 +599,14 @@ mod tests {
             .chain(funcs.iter().flat_map(|&func| [true, false].map(|write| Some(DepthTest { func, write }))))
             .collect();
         for &depth in &depths {
-            for blend in [false, true] {
+            for blend in [FastBlend::Off, FastBlend::SourceAlpha, FastBlend::Additive] {
                 for flat in [false, true] {
                     same_pixels(&state(depth, blend, [true; 4]), flat);
                 }
             }
         }
-        same_pixels(&state(depths[1], true, [true, false, true, false]), false);
+        same_pixels(&state(depths[1], FastBlend::SourceAlpha, [true, false, true, false]), false);
+        same_pixels(&state(depths[1], FastBlend::Additive, [false, true, true, true]), true);
         // Fog, each equation, flat and smooth, blended or not.
         let equations = [
             FogEquation::linear(-0.5, 6.0),
@@ -585,7 +615,11 @@ mod tests {
             FogEquation::Exp2 { density: 0.25 },
         ];
         for equation in equations {
-            for (depth, blend) in [(None, false), (depths[3], true), (depths[5], false)] {
+            for (depth, blend) in [
+                (None, FastBlend::Off),
+                (depths[3], FastBlend::SourceAlpha),
+                (depths[5], FastBlend::Additive),
+            ] {
                 for flat in [false, true] {
                     let fog = Some(Fog { equation, color: [0.9, 0.4, 0.1] });
                     let fogged = state(depth, blend, [true; 4]).with_coloring(false, fog);
@@ -598,12 +632,16 @@ mod tests {
 
     #[test]
     fn states_beyond_the_fast_loops_take_the_general_one() {
-        let fast = state(None, false, [true; 4]);
-        assert_eq!(Kernel::select(&fast), Kernel::Fast { depth: FastDepth::Off, blend: false, fog: false });
-        let greater = state(Some(DepthTest { func: CompareFunc::Greater, write: true }), false, [true; 4]);
+        let fast = state(None, FastBlend::Off, [true; 4]);
+        assert_eq!(
+            Kernel::select(&fast),
+            Kernel::Fast { depth: FastDepth::Off, blend: FastBlend::Off, fog: false }
+        );
+        let greater =
+            state(Some(DepthTest { func: CompareFunc::Greater, write: true }), FastBlend::Off, [true; 4]);
         assert_eq!(
             Kernel::select(&greater),
-            Kernel::Fast { depth: FastDepth::Test { write: true }, blend: false, fog: false }
+            Kernel::Fast { depth: FastDepth::Test { write: true }, blend: FastBlend::Off, fog: false }
         );
         let alpha_tested = FragmentState {
             ops: FragmentOps {
@@ -619,7 +657,7 @@ mod tests {
         assert_eq!(Kernel::select(&fast.clone().with_coloring(true, None)), Kernel::General);
         let both = FragmentState { back: true, ..fast.clone() };
         assert_eq!(Kernel::select(&both), Kernel::General);
-        let mut additive = state(None, true, [true; 4]);
+        let mut additive = state(None, FastBlend::SourceAlpha, [true; 4]);
         if let ColorOp::Blend(b) = &mut additive.ops.color {
             b.dst_rgb = BlendFactor::One;
         }
