@@ -28,7 +28,7 @@ use super::fragment::{self, FragmentState};
 use super::framebuffer::RenderTarget;
 use super::quad::Kernel;
 use super::raster::{self, Fragment, line::StippleCounter};
-use super::vertex::{MAX_VARYINGS, Varyings, slot};
+use super::vertex::{Varyings, slot};
 use super::viewport::WindowVertex;
 use crate::state::polygon::STIPPLE_SIZE;
 
@@ -147,16 +147,7 @@ pub fn triangle_fragments(
     let Some(tri) = raster::triangle::Triangle::new(v, state.varying_count, flat, front, bounds) else {
         return;
     };
-    let mut f = Fragment { x: 0, y: 0, z: 0.0, varyings: [0.0; MAX_VARYINGS], front_facing: front };
-    tri.walk(state.polygon_stipple.as_ref(), |bx, by, mask| {
-        for bit in raster::triangle::BitIter(mask) {
-            let (x, y) = (bx + bit % raster::triangle::BLOCK, by + bit / raster::triangle::BLOCK);
-            let (fx, fy) = tri.offsets(x, y);
-            (f.x, f.y, f.z) = (x, y, tri.z.at(fx, fy));
-            tri.varyings_at(x, y, &mut f.varyings);
-            emit(&f);
-        }
-    });
+    tri.walk(state.polygon_stipple.as_ref(), |bx, by, mask| tri.block_fragments(bx, by, mask, &mut emit));
 }
 
 /// The fragments of a segment inside `bounds`, stippled from `counter`, which advances

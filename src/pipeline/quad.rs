@@ -32,9 +32,8 @@ use super::fragment::{self, FragmentState, to_unorm8};
 use super::fragment_ops::{Blend, ColorOp};
 use super::framebuffer::{RenderTarget, Rgba8};
 use super::lanes::{self, F32s, LANES, SPAN_WIDTH, U32s};
-use super::raster::Fragment;
-use super::raster::triangle::{BLOCK, BitIter, Plane, Triangle};
-use super::vertex::{MAX_VARYINGS, slot};
+use super::raster::triangle::{BLOCK, Plane, Triangle};
+use super::vertex::slot;
 use crate::state::fragment::CompareFunc;
 
 /// Shades the covered pixels (mask bit `8·ly + lx`) of the block at (bx, by).
@@ -168,17 +167,7 @@ const PERSPECTIVE: u8 = 2;
 
 /// Every state: each covered pixel through the per-fragment path of `fragment`.
 fn general_block(t: &mut RenderTarget, s: &FragmentState, tri: &Triangle, bx: usize, by: usize, mask: u64) {
-    let mut f =
-        Fragment { x: 0, y: 0, z: 0.0, varyings: [0.0; MAX_VARYINGS], front_facing: tri.front_facing };
-    for bit in BitIter(mask) {
-        let (x, y) = (bx + bit % BLOCK, by + bit / BLOCK);
-        let (fx, fy) = tri.offsets(x, y);
-        f.x = x;
-        f.y = y;
-        f.z = tri.z.at(fx, fy);
-        tri.varyings_at(x, y, &mut f.varyings);
-        fragment::process(t, s, &f);
-    }
+    tri.block_fragments(bx, by, mask, |f| fragment::process(t, s, f));
 }
 
 /// A plane over a block, in parts: [`Plane::row`] for each of the block's eight rows
@@ -298,7 +287,7 @@ fn halves(lanes: &U32s) -> ([u32; SPAN_WIDTH], [u32; SPAN_WIDTH]) {
 }
 
 /// The fast loop (module docs), specialised over the colour source, the depth test,
-/// depth writes and source-alpha blending. A block that reaches past the target's edge
+/// depth writes, blending and fog. A block that reaches past the target's edge
 /// (the last columns or rows of a window whose size is not a multiple of 8) goes to the
 /// general loop, which draws the same pixels.
 #[inline(always)]
@@ -493,6 +482,7 @@ mod tests {
     use crate::pipeline::fragment::{Fog, FogEquation};
     use crate::pipeline::fragment_ops::{DepthTest, FragmentOps};
     use crate::pipeline::framebuffer::{Framebuffer, FramebufferConfig};
+    use crate::pipeline::vertex::MAX_VARYINGS;
     use crate::pipeline::viewport::WindowVertex;
     use crate::state::fragment::BlendFactor;
 

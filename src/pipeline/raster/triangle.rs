@@ -29,6 +29,7 @@
 //! that produced it — which is what keeps the binned back end bit-identical to the
 //! immediate one and a scalar evaluation equal to a lane-wise one.
 
+use super::Fragment;
 use crate::pipeline::clear::PixelRect;
 use crate::pipeline::vertex::{MAX_VARYINGS, Varyings};
 use crate::pipeline::viewport::WindowVertex;
@@ -362,6 +363,21 @@ impl Triangle {
         ((x as i64 - self.origin.0) as f32, (y as i64 - self.origin.1) as f32)
     }
 
+    /// Calls `emit` with the fragment of each pixel of `mask` (bit `8·ly + lx`) in the
+    /// block at (bx, by), lowest bit first: depth and varyings evaluated one pixel at a
+    /// time, the scalar form of the fragment core's lane-wise evaluation.
+    pub fn block_fragments(&self, bx: usize, by: usize, mask: u64, mut emit: impl FnMut(&Fragment)) {
+        let mut f =
+            Fragment { x: 0, y: 0, z: 0.0, varyings: [0.0; MAX_VARYINGS], front_facing: self.front_facing };
+        for bit in BitIter(mask) {
+            let (x, y) = (bx + bit % BLOCK, by + bit / BLOCK);
+            let (fx, fy) = self.offsets(x, y);
+            (f.x, f.y, f.z) = (x, y, self.z.at(fx, fy));
+            self.varyings_at(x, y, &mut f.varyings);
+            emit(&f);
+        }
+    }
+
     /// The interpolated varyings of the fragment at window pixel (x, y): the scalar
     /// form of the fragment core's lane-wise evaluation, value for value.
     pub fn varyings_at(&self, x: usize, y: usize, out: &mut Varyings) {
@@ -428,19 +444,11 @@ pub fn fragments(
     mut emit: impl FnMut(usize, usize, f32, &Varyings),
 ) {
     let Some(tri) = Triangle::new(v, count, flat, true, bounds) else { return };
-    let mut varyings = [0.0; MAX_VARYINGS];
-    tri.walk(None, |bx, by, mask| {
-        for bit in BitIter(mask) {
-            let (x, y) = (bx + bit % BLOCK, by + bit / BLOCK);
-            let (fx, fy) = tri.offsets(x, y);
-            tri.varyings_at(x, y, &mut varyings);
-            emit(x, y, tri.z.at(fx, fy), &varyings);
-        }
-    });
+    tri.walk(None, |bx, by, mask| tri.block_fragments(bx, by, mask, |f| emit(f.x, f.y, f.z, &f.varyings)));
 }
 
 /// The set bits of a mask, lowest first.
-pub struct BitIter(pub u64);
+struct BitIter(u64);
 
 impl Iterator for BitIter {
     type Item = usize;
