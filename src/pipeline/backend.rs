@@ -27,8 +27,8 @@ use super::clear::PixelRect;
 use super::fragment::{self, FragmentState};
 use super::framebuffer::RenderTarget;
 use super::quad::Kernel;
+use super::raster::triangle::TriangleVertex;
 use super::raster::{self, Fragment, line::StippleCounter};
-use super::vertex::{Varyings, slot};
 use super::viewport::WindowVertex;
 use crate::state::polygon::STIPPLE_SIZE;
 
@@ -63,8 +63,7 @@ pub fn default_render_threads() -> usize {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()).min(16))
 }
 
-/// The varyings flat shading takes from the provoking vertex: both colours.
-pub const FLAT_VARYINGS: usize = slot::FOG;
+pub use super::raster::{FLAT_VARYINGS, FlatColors};
 
 /// What rasterizing a draw's primitives needs, resolved per draw.
 #[derive(Debug, Clone, PartialEq)]
@@ -86,14 +85,14 @@ pub struct RasterState {
 
 /// Where set-up sends its primitives.
 pub trait PrimitiveSink {
-    /// A filled triangle; `flat` is the provoking vertex's varyings under flat shading.
-    fn triangle(&mut self, v: [&WindowVertex; 3], flat: Option<&Varyings>, front: bool);
+    /// A filled triangle; `flat` is the provoking vertex's colours under flat shading.
+    fn triangle<V: TriangleVertex>(&mut self, v: [&V; 3], flat: Option<&FlatColors>, front: bool);
     /// A segment, stippled from `counter`, which it advances (§3.4.2).
     fn line(
         &mut self,
         a: &WindowVertex,
         b: &WindowVertex,
-        flat: Option<&Varyings>,
+        flat: Option<&FlatColors>,
         counter: &mut StippleCounter,
         front: bool,
     );
@@ -116,15 +115,14 @@ fn faced(front: bool, f: &Fragment, emit: &mut impl FnMut(&Fragment)) {
 /// Rasterizes a filled triangle into `target`, fragments inside `bounds` only, polygon
 /// stipple applied: set-up once, then its 8×8 blocks through the draw's fragment core
 /// loop (`quad.rs`).
-pub fn triangle<V: raster::triangle::TriangleVertex>(
+pub fn triangle<V: TriangleVertex>(
     state: &RasterState,
     v: [&V; 3],
-    flat: Option<&Varyings>,
+    flat: Option<&FlatColors>,
     front: bool,
     bounds: PixelRect,
     target: &mut RenderTarget,
 ) {
-    let flat = flat.map(|f| (f, FLAT_VARYINGS));
     let count = state.kernel.varyings_needed(state.varying_count);
     let Some(tri) = raster::triangle::Triangle::new(v, count, flat, front, bounds) else { return };
     let shader = state.kernel.shader(&tri);
@@ -135,15 +133,14 @@ pub fn triangle<V: raster::triangle::TriangleVertex>(
 
 /// The fragments of a filled triangle inside `bounds`, polygon stipple applied, one by
 /// one (for tests and tools: drawing goes through [`triangle`]).
-pub fn triangle_fragments(
+pub fn triangle_fragments<V: TriangleVertex>(
     state: &RasterState,
-    v: [&WindowVertex; 3],
-    flat: Option<&Varyings>,
+    v: [&V; 3],
+    flat: Option<&FlatColors>,
     front: bool,
     bounds: PixelRect,
     mut emit: impl FnMut(&Fragment),
 ) {
-    let flat = flat.map(|f| (f, FLAT_VARYINGS));
     let Some(tri) = raster::triangle::Triangle::new(v, state.varying_count, flat, front, bounds) else {
         return;
     };
@@ -157,13 +154,12 @@ pub fn line_fragments(
     state: &RasterState,
     a: &WindowVertex,
     b: &WindowVertex,
-    flat: Option<&Varyings>,
+    flat: Option<&FlatColors>,
     counter: &mut StippleCounter,
     front: bool,
     bounds: PixelRect,
     mut emit: impl FnMut(&Fragment),
 ) {
-    let flat = flat.map(|f| (f, FLAT_VARYINGS));
     raster::line::rasterize_styled(a, b, state.varying_count, flat, &state.line, counter, bounds, |f| {
         faced(front, f, &mut emit)
     });
@@ -187,7 +183,7 @@ pub struct Immediate<'a> {
 }
 
 impl PrimitiveSink for Immediate<'_> {
-    fn triangle(&mut self, v: [&WindowVertex; 3], flat: Option<&Varyings>, front: bool) {
+    fn triangle<V: TriangleVertex>(&mut self, v: [&V; 3], flat: Option<&FlatColors>, front: bool) {
         triangle(self.state, v, flat, front, self.state.bounds, &mut self.target);
     }
 
@@ -195,7 +191,7 @@ impl PrimitiveSink for Immediate<'_> {
         &mut self,
         a: &WindowVertex,
         b: &WindowVertex,
-        flat: Option<&Varyings>,
+        flat: Option<&FlatColors>,
         counter: &mut StippleCounter,
         front: bool,
     ) {

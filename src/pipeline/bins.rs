@@ -31,15 +31,14 @@
 //! recorder flushes on the spot (the framebuffer is at hand), so a huge draw costs
 //! time, not unbounded memory. Everything is reused from flush to flush.
 
-use super::backend::FLAT_VARYINGS;
-use super::backend::{self, PrimitiveSink, RasterState, intersect};
+use super::backend::{self, FLAT_VARYINGS, FlatColors, PrimitiveSink, RasterState, intersect};
 use super::clear::PixelRect;
 use super::fragment;
 use super::framebuffer::{Framebuffer, RenderTarget};
 use super::raster::line::StippleCounter;
 use super::raster::point::{PointStyle, width_of};
-use super::raster::triangle::PackedVertex;
-use super::vertex::{MAX_VARYINGS, Varyings, slot};
+use super::raster::triangle::{PACKED_HEADER, PackedVertex, TriangleVertex};
+use super::vertex::{MAX_VARYINGS, slot};
 use super::viewport::WindowVertex;
 
 /// Tile edge in pixels: 64 × 64 RGBA8 colour plus 32-bit depth is 32 KiB, the size of
@@ -73,7 +72,7 @@ struct Recorded {
 }
 
 /// Floats a recorded vertex keeps before its varyings: x, y, z, 1/w.
-const VERTEX_HEADER: usize = 4;
+const VERTEX_HEADER: usize = PACKED_HEADER;
 
 /// The queued work of a context (see the module docs).
 #[derive(Debug)]
@@ -229,12 +228,7 @@ impl Bins {
         let stride = VERTEX_HEADER + p.varyings as usize;
         let data = &self.vertex_data[p.first_vertex as usize..];
         let vertex = |i: usize| unpack_vertex(&data[i * stride..(i + 1) * stride]);
-        let flat = (p.flat != NO_FLAT).then(|| {
-            let mut varyings = [0.0; MAX_VARYINGS];
-            varyings[..FLAT_VARYINGS].copy_from_slice(&self.flats[p.flat as usize]);
-            varyings
-        });
-        let flat = flat.as_ref();
+        let flat = (p.flat != NO_FLAT).then(|| &self.flats[p.flat as usize]);
         let process = |f: &_| fragment::process(fb, &state.fragment, f);
         match p.shape {
             Shape::Triangle => {
@@ -268,18 +262,15 @@ pub struct Recorder<'a> {
 /// The pixel rectangle `[x0, x1) × [y0, y1)` around window points, `margin` pixels
 /// wider on each side, clipped to `bounds`; all of `bounds` if a coordinate is not
 /// finite (the rasterizers decide what such a primitive covers).
-fn pixel_box<'v>(
-    points: impl Iterator<Item = &'v WindowVertex>,
-    margin: f32,
-    bounds: PixelRect,
-) -> PixelRect {
+fn pixel_box<V: TriangleVertex>(vertices: &[&V], margin: f32, bounds: PixelRect) -> PixelRect {
     let (mut x0, mut y0, mut x1, mut y1) =
         (f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY);
-    for v in points {
-        if !(v.x.is_finite() && v.y.is_finite()) {
+    for v in vertices {
+        let (x, y) = (v.x(), v.y());
+        if !(x.is_finite() && y.is_finite()) {
             return bounds;
         }
-        (x0, y0, x1, y1) = (x0.min(v.x), y0.min(v.y), x1.max(v.x), y1.max(v.y));
+        (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
     }
     // Saturating casts; clamping to the bounds keeps the result inside the window.
     let lo = |c: f32, b0: usize, b1: usize| ((c - margin).floor().max(0.0) as usize).clamp(b0, b1);
@@ -298,16 +289,16 @@ impl Recorder<'_> {
     }
 
     /// Queues a primitive over `vertices`, binned by the box around them.
-    fn push(
+    fn push<V: TriangleVertex>(
         &mut self,
         shape: Shape,
-        vertices: &[&WindowVertex],
+        vertices: &[&V],
         varyings: usize,
-        flat: Option<&Varyings>,
+        flat: Option<&FlatColors>,
         front: bool,
         margin: f32,
     ) {
-        let area = pixel_box(vertices.iter().copied(), margin, self.state().bounds);
+        let area = pixel_box(vertices, margin, self.state().bounds);
         if area.is_empty() {
             return;
         }
@@ -321,10 +312,8 @@ impl Recorder<'_> {
             bins.states.push(state);
         }
         let flat = match flat {
-            Some(f) => {
-                let mut colours = [0.0; FLAT_VARYINGS];
-                colours.copy_from_slice(&f[..FLAT_VARYINGS]);
-                bins.flats.push(colours);
+            Some(colours) => {
+                bins.flats.push(*colours);
                 bins.flats.len() as u32 - 1
             }
             None => NO_FLAT,
@@ -339,8 +328,11 @@ impl Recorder<'_> {
             front,
         });
         for v in vertices {
-            bins.vertex_data.extend_from_slice(&[v.x, v.y, v.z, v.inv_w]);
-            bins.vertex_data.extend_from_slice(&v.varyings[..varyings]);
+            bins.vertex_data.extend_from_slice(&[v.x(), v.y(), v.z(), v.inv_w()]);
+            // A vertex holds at least the varyings its rasterization reads (zeros if not).
+            let kept = &v.varyings()[..v.varyings().len().min(varyings)];
+            bins.vertex_data.extend_from_slice(kept);
+            bins.vertex_data.resize(bins.vertex_data.len() + varyings - kept.len(), 0.0);
         }
         let (tx0, tx1) = (area.x0 / TILE, (area.x1 - 1) / TILE);
         let (ty0, ty1) = (area.y0 / TILE, (area.y1 - 1) / TILE);
@@ -355,7 +347,7 @@ impl Recorder<'_> {
 }
 
 impl PrimitiveSink for Recorder<'_> {
-    fn triangle(&mut self, v: [&WindowVertex; 3], flat: Option<&Varyings>, front: bool) {
+    fn triangle<V: TriangleVertex>(&mut self, v: [&V; 3], flat: Option<&FlatColors>, front: bool) {
         let state = self.state();
         let varyings = state.kernel.varyings_needed(state.varying_count);
         self.push(Shape::Triangle, &v, varyings, flat, front, 1.0);
@@ -365,7 +357,7 @@ impl PrimitiveSink for Recorder<'_> {
         &mut self,
         a: &WindowVertex,
         b: &WindowVertex,
-        flat: Option<&Varyings>,
+        flat: Option<&FlatColors>,
         counter: &mut StippleCounter,
         front: bool,
     ) {

@@ -9,13 +9,13 @@
 //! allocates nothing once they have grown to size.
 
 use super::assembly::{self, Primitive, PrimitiveMode};
-use super::backend::{PrimitiveSink, RasterState};
+use super::backend::{FLAT_VARYINGS, FlatColors, PrimitiveSink, RasterState};
 use super::clear::PixelRect;
 use super::clip::{self, ClipPlanes};
 use super::fragment::FragmentState;
 use super::raster;
 use super::setup::{self, PolygonSetup};
-use super::vertex::{self, ClipVertex, FixedFunctionVertex, ShadedBatch, Varyings, VertexBatch};
+use super::vertex::{self, ClipVertex, FixedFunctionVertex, ShadedBatch, VertexBatch, slot};
 use super::viewport::Viewport;
 
 /// The resolved state of one draw.
@@ -91,21 +91,12 @@ fn triangles_of(ids: &[u32], quad_other_diagonal: bool) -> impl Iterator<Item = 
     other.into_iter().flatten().chain(fan.into_iter().flatten())
 }
 
-/// Two-sided lighting's colour selection for a back-facing polygon (GL 2.1 §2.14.7):
-/// `pieces` again in `back`, every vertex with its back colours, and the flat-shading
-/// colour too. Points and lines keep the front colours.
-fn use_back_colors(pieces: &setup::Pieces, back: &mut setup::Pieces, flat: Option<&mut Varyings>) {
-    back.clear();
-    for piece in pieces.iter() {
-        back.push(piece.iter().map(|v| {
-            let mut v = *v;
-            vertex::use_back_colors(&mut v.varyings);
-            v
-        }));
-    }
-    if let Some(flat) = flat {
-        vertex::use_back_colors(flat);
-    }
+/// The colours flat shading takes from a provoking vertex with these leading varyings.
+fn flat_colors(varyings: &[f32]) -> FlatColors {
+    let mut colors = [0.0; FLAT_VARYINGS];
+    let n = varyings.len().min(FLAT_VARYINGS);
+    colors[..n].copy_from_slice(&varyings[..n]);
+    colors
 }
 
 /// Runs the stages of one draw up to set-up, handing the set-up primitives to `sink`,
@@ -152,7 +143,7 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
                     .map(|[a2, b2]| [a2, b2].map(|v| draw.viewport.to_window(&v)))
             };
             if let Some([wa, wb]) = ends {
-                let flat = draw.flat_shading.then(|| shaded.full_varyings(b as usize));
+                let flat = draw.flat_shading.then(|| flat_colors(shaded.varyings(b as usize)));
                 if draw.mode == PrimitiveMode::Lines {
                     stipple.reset();
                 }
@@ -168,7 +159,7 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
             if projected.is_some_and(|face| setup.culls(face)) {
                 return;
             }
-            let flat: Option<Varyings> = draw.flat_shading.then(|| shaded.full_varyings(provoking as usize));
+            let flat = draw.flat_shading.then(|| flat_colors(shaded.varyings(provoking as usize)));
             let quad = ids.len() == 4 && matches!(draw.mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
             let other_diagonal = quad && (batch_needs_clipping || setup.splits_quads_like_mesa_pipeline());
             // Each triangle is clipped on its own: colours stay planar over it, so the
@@ -176,25 +167,41 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
             // flags mark the polygon's boundary edges (§2.6.2): the vertices' flags
             // where they apply (independent triangles, quads, polygons), every edge of
             // strips and fans, never a diagonal of the split.
-            pieces.clear();
+            pieces.clear(shaded.stride);
             for corners in triangles_of(ids, other_diagonal) {
                 let flag = |(i, polygon_edge): (u32, bool)| polygon_edge && (edge(i) || !edge_flags);
                 if corners.iter().all(|&(i, _)| outcodes[i as usize] == 0) {
-                    pieces.push(corners.map(|c| window(c.0, flag(c))));
+                    for c in corners {
+                        let i = c.0 as usize;
+                        pieces.push_vertex(
+                            draw.viewport.window_header(shaded.positions[i]),
+                            shaded.varyings(i),
+                            flag(c),
+                        );
+                    }
+                    pieces.end_piece();
                     continue;
                 }
                 polygon.clear();
                 polygon.extend(corners.map(|c| shaded.clip_vertex(c.0 as usize, flag(c))));
                 clip::clip_polygon(planes, polygon, spare, count);
                 if polygon.len() >= 3 {
-                    pieces.push(polygon.iter().map(|v| draw.viewport.to_window(v)));
+                    for v in polygon.iter() {
+                        pieces.push_vertex(draw.viewport.window_header(v.position), &v.varyings, v.edge_flag);
+                    }
+                    pieces.end_piece();
                 }
             }
             // With a vertex behind the eye, the clipped pieces' area decides.
             let face = projected.unwrap_or_else(|| setup.face(pieces.area()));
             let mut flat = flat;
             let pieces: &setup::Pieces = if two_sided && face == setup::Face::Back && !setup.culls(face) {
-                use_back_colors(pieces, back_pieces, flat.as_mut());
+                // Two-sided lighting's colour selection (GL 2.1 §2.14.7); points and
+                // lines keep the front colours.
+                pieces.with_back_colors(back_pieces);
+                if draw.flat_shading {
+                    flat = Some(flat_colors(&shaded.varyings(provoking as usize)[slot::BACK_COLOR..]));
+                }
                 back_pieces
             } else {
                 pieces

@@ -148,7 +148,8 @@ fn fast_source(triangle: &Triangle, fog: bool) -> Option<u8> {
         return None;
     }
     match (&triangle.flat, triangle.inv_w) {
-        (Some((_, n)), _) => (*n >= whole_color && (!fog || *n <= slot::FOG)).then_some(FLAT),
+        // Flat shading replaces the colours only (FLAT_VARYINGS), never the fog coordinate.
+        (Some(_), _) => Some(FLAT),
         _ if triangle.varying_count < whole_color => None,
         (None, None) => Some(AFFINE),
         (None, Some(_)) => Some(PERSPECTIVE),
@@ -347,7 +348,7 @@ fn fast_block_body<
     };
     // A flat colour is converted once per block (unless fog changes it per fragment).
     let flat_rgba = match &tri.flat {
-        Some((v, _)) if SOURCE == FLAT => [v[0], v[1], v[2], v[3]],
+        Some(v) if SOURCE == FLAT => [v[0], v[1], v[2], v[3]],
         _ => [0.0; 4],
     };
     let flat: u32 = bytemuck::cast(flat_rgba.map(to_unorm8));
@@ -482,6 +483,7 @@ mod tests {
     use crate::pipeline::fragment::{Fog, FogEquation};
     use crate::pipeline::fragment_ops::{DepthTest, FragmentOps};
     use crate::pipeline::framebuffer::{Framebuffer, FramebufferConfig};
+    use crate::pipeline::raster::FlatColors;
     use crate::pipeline::vertex::MAX_VARYINGS;
     use crate::pipeline::viewport::WindowVertex;
     use crate::state::fragment::BlendFactor;
@@ -545,8 +547,8 @@ mod tests {
             let mut fb = start.clone();
             // Twice over: the second pass meets the depths the first wrote.
             for t in tris.iter().chain(&tris) {
-                let provoking = t[2].varyings;
-                let flat = flat.then_some((&provoking, slot::FOG));
+                let provoking: FlatColors = std::array::from_fn(|k| t[2].varyings[k]);
+                let flat = flat.then_some(&provoking);
                 let count = if fast { kernel.varyings_needed(slot::FOG + 1) } else { slot::FOG + 1 };
                 let tri = Triangle::new([&t[0], &t[1], &t[2]], count, flat, true, bounds).unwrap();
                 assert_eq!(

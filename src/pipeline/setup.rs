@@ -53,9 +53,10 @@
 //! 32 × 32 bit mask anchored at the window origin;
 //! a fragment at (x, y) survives when bit `x mod 32` of row `y mod 32` is set.
 
-use super::backend::{FLAT_VARYINGS, PrimitiveSink};
+use super::backend::{FLAT_VARYINGS, FlatColors, PrimitiveSink};
 use super::raster;
-use super::vertex::Varyings;
+use super::raster::triangle::{OffsetVertex, PACKED_HEADER, PackedVertex, TriangleVertex};
+use super::vertex::{MAX_VARYINGS, slot};
 use super::viewport::{Viewport, WindowVertex};
 use crate::state::polygon::{PolygonMode, STIPPLE_SIZE};
 use glam::Vec4;
@@ -93,11 +94,16 @@ impl PolygonOffset {
     /// The offset of the triangle (a, b, c): `m · factor + units`, with m the larger of
     /// |∂z/∂x| and |∂z/∂y| over the triangle's plane (0 for a degenerate triangle). The
     /// arithmetic is Mesa's (draw module and llvmpipe set-up alike), in f32.
-    pub fn of_triangle(&self, a: &WindowVertex, b: &WindowVertex, c: &WindowVertex) -> f32 {
+    pub fn of_triangle(
+        &self,
+        a: &impl TriangleVertex,
+        b: &impl TriangleVertex,
+        c: &impl TriangleVertex,
+    ) -> f32 {
         // Edge vectors e = a − c, f = b − c; (∂z/∂x, ∂z/∂y) = −(n_x, n_y) / n_z for the
         // plane normal n = e × f, n_z = det.
-        let (ex, ey, ez) = (a.x - c.x, a.y - c.y, a.z - c.z);
-        let (fx, fy, fz) = (b.x - c.x, b.y - c.y, b.z - c.z);
+        let (ex, ey, ez) = (a.x() - c.x(), a.y() - c.y(), a.z() - c.z());
+        let (fx, fy, fz) = (b.x() - c.x(), b.y() - c.y(), b.z() - c.z());
         let det = ex * fy - ey * fx;
         let slope = if det == 0.0 {
             0.0
@@ -202,51 +208,143 @@ pub fn projected_facing(
 }
 
 /// The clipped pieces of one polygon in window coordinates (reused from polygon to
-/// polygon): each a convex polygon of at least three vertices.
+/// polygon): each a convex polygon of at least three vertices. A vertex is packed as
+/// x, y, z, 1/w and the draw's leading varyings ([`PackedVertex`]), only as many as the
+/// vertex stage wrote, plus its edge flag; so an unclipped triangle of a Gouraud-shaded
+/// draw is 3 × 13 floats, not three 50-varying window vertices.
 #[derive(Debug, Default)]
 pub struct Pieces {
-    vertices: Vec<WindowVertex>,
+    /// Varyings per vertex.
+    varyings: usize,
+    /// The vertices, `PACKED_HEADER + varyings` floats each.
+    data: Vec<f32>,
+    edge_flags: Vec<bool>,
     /// One past the last vertex of each piece.
     ends: Vec<usize>,
 }
 
+/// One piece of a [`Pieces`].
+#[derive(Debug, Clone, Copy)]
+pub struct Piece<'a> {
+    data: &'a [f32],
+    edge_flags: &'a [bool],
+    stride: usize,
+}
+
+impl<'a> Piece<'a> {
+    pub fn len(&self) -> usize {
+        self.edge_flags.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.edge_flags.is_empty()
+    }
+
+    /// Vertex `i`, packed.
+    #[inline]
+    pub fn vertex(&self, i: usize) -> PackedVertex<'a> {
+        PackedVertex(&self.data[i * self.stride..][..self.stride])
+    }
+
+    /// Whether the edge from vertex `i` to the next is a boundary edge (§2.6.2).
+    pub fn edge_flag(&self, i: usize) -> bool {
+        self.edge_flags[i]
+    }
+
+    /// Vertex `i` widened to a [`WindowVertex`] (the varyings it does not keep are 0),
+    /// for the line and point rasterizers.
+    pub fn window_vertex(&self, i: usize) -> WindowVertex {
+        let v = self.vertex(i);
+        let mut varyings = [0.0; MAX_VARYINGS];
+        let kept = v.varyings();
+        varyings[..kept.len()].copy_from_slice(kept);
+        WindowVertex {
+            x: v.x(),
+            y: v.y(),
+            z: v.z(),
+            inv_w: v.inv_w(),
+            varyings,
+            edge_flag: self.edge_flags[i],
+        }
+    }
+}
+
 impl Pieces {
-    pub fn clear(&mut self) {
-        self.vertices.clear();
+    /// Empties the pieces for vertices of `varyings` leading varyings.
+    pub fn clear(&mut self, varyings: usize) {
+        self.varyings = varyings.min(MAX_VARYINGS);
+        self.data.clear();
+        self.edge_flags.clear();
         self.ends.clear();
     }
 
-    /// Adds a piece (at least three vertices, in order).
+    /// Appends a vertex to the piece being built: window x, y, z and 1/w, and the
+    /// leading varyings of `varyings` (zeros for any it lacks).
+    #[inline]
+    pub fn push_vertex(&mut self, header: [f32; PACKED_HEADER], varyings: &[f32], edge_flag: bool) {
+        self.data.extend_from_slice(&header);
+        let kept = &varyings[..varyings.len().min(self.varyings)];
+        self.data.extend_from_slice(kept);
+        self.data.resize(self.data.len() + self.varyings - kept.len(), 0.0);
+        self.edge_flags.push(edge_flag);
+    }
+
+    /// Ends the piece being built (at least three vertices).
+    pub fn end_piece(&mut self) {
+        debug_assert!(self.edge_flags.len() >= self.ends.last().copied().unwrap_or(0) + 3);
+        self.ends.push(self.edge_flags.len());
+    }
+
+    /// Adds a piece of window vertices (at least three, in order).
     pub fn push(&mut self, piece: impl IntoIterator<Item = WindowVertex>) {
-        self.vertices.extend(piece);
-        debug_assert!(self.vertices.len() >= self.ends.last().copied().unwrap_or(0) + 3);
-        self.ends.push(self.vertices.len());
+        for v in piece {
+            self.push_vertex([v.x, v.y, v.z, v.inv_w], &v.varyings, v.edge_flag);
+        }
+        self.end_piece();
     }
 
     pub fn is_empty(&self) -> bool {
         self.ends.is_empty()
     }
 
-    pub fn iter(&self) -> impl Iterator<Item = &[WindowVertex]> {
+    pub fn iter(&self) -> impl Iterator<Item = Piece<'_>> {
+        let stride = PACKED_HEADER + self.varyings;
         let starts = std::iter::once(0).chain(self.ends.iter().copied());
-        starts.zip(&self.ends).map(|(start, &end)| &self.vertices[start..end])
+        starts.zip(&self.ends).map(move |(start, &end)| Piece {
+            data: &self.data[start * stride..end * stride],
+            edge_flags: &self.edge_flags[start..end],
+            stride,
+        })
     }
 
     /// Twice the summed signed area of the pieces in window coordinates.
     pub fn area(&self) -> f64 {
-        self.iter().map(|piece| twice_area(piece.iter().map(|v| [v.x, v.y]))).sum()
+        self.iter()
+            .map(|piece| twice_area((0..piece.len()).map(|i| [piece.vertex(i).x(), piece.vertex(i).y()])))
+            .sum()
     }
-}
 
-/// `v` with its depth moved by `dz` and clamped to [0, 1].
-fn offset_vertex(v: &WindowVertex, dz: f32) -> WindowVertex {
-    WindowVertex { z: (v.z + dz).clamp(0.0, 1.0), ..*v }
+    /// Two-sided lighting's colour selection for a back-facing polygon (GL 2.1
+    /// §2.14.7): these pieces again in `back`, each vertex's back colours over its front
+    /// ones (a draw without back colours keeps its colours).
+    pub fn with_back_colors(&self, back: &mut Pieces) {
+        back.varyings = self.varyings;
+        back.data.clone_from(&self.data);
+        back.edge_flags.clone_from(&self.edge_flags);
+        back.ends.clone_from(&self.ends);
+        let stride = PACKED_HEADER + self.varyings;
+        if self.varyings >= slot::BACK_COLOR + 8 {
+            for vertex in back.data.chunks_exact_mut(stride) {
+                vertex[PACKED_HEADER..].copy_within(slot::BACK_COLOR..slot::BACK_COLOR + 8, slot::COLOR);
+            }
+        }
+    }
 }
 
 /// Sets up one polygon of face `face` (already decided, see [`projected_facing`] and
 /// [`Pieces::area`]) and hands it to the rasterizer back end: nothing if the face is
 /// culled, else its pieces in the face's polygon mode, as triangles, segments or points.
-/// `flat` is the provoking vertex's varyings under flat shading. The back end's draw
+/// `flat` is the provoking vertex's colours under flat shading. The back end's draw
 /// state holds the line and point styles, which polygon modes LINE and POINT use
 /// (§3.5.4: width, stipple and size apply to the outlines and vertices), and the
 /// polygon stipple, which it applies to the filled triangles.
@@ -254,7 +352,7 @@ pub fn polygon(
     setup: &PolygonSetup,
     pieces: &Pieces,
     face: Face,
-    flat: Option<&Varyings>,
+    flat: Option<&FlatColors>,
     sink: &mut impl PrimitiveSink,
 ) {
     if setup.culls(face) || pieces.is_empty() {
@@ -268,12 +366,12 @@ pub fn polygon(
             // Each piece as a triangle fan around its first vertex.
             for piece in pieces.iter() {
                 for j in 1..piece.len() - 1 {
-                    let (a, b, c) = (&piece[0], &piece[j], &piece[j + 1]);
+                    let (a, b, c) = (piece.vertex(0), piece.vertex(j), piece.vertex(j + 1));
                     match offset {
-                        None => sink.triangle([a, b, c], flat, front),
+                        None => sink.triangle([&a, &b, &c], flat, front),
                         Some(o) => {
-                            let dz = o.of_triangle(a, b, c);
-                            let [a, b, c] = [a, b, c].map(|v| offset_vertex(v, dz));
+                            let dz = o.of_triangle(&a, &b, &c);
+                            let [a, b, c] = [&a, &b, &c].map(|vertex| OffsetVertex { vertex, dz });
                             sink.triangle([&a, &b, &c], flat, front)
                         }
                     }
@@ -285,17 +383,23 @@ pub fn polygon(
                 // The stipple pattern restarts with each triangle, as in Mesa, whose
                 // unfilled stage outlines triangles after splitting polygons.
                 let mut stipple = raster::line::StippleCounter::default();
-                let dz = offset.map(|o| o.of_triangle(&piece[0], &piece[1], &piece[2]));
-                let at = |v: &WindowVertex| dz.map_or(*v, |dz| offset_vertex(v, dz));
+                let dz = offset.map(|o| o.of_triangle(&piece.vertex(0), &piece.vertex(1), &piece.vertex(2)));
+                let at = |i: usize| {
+                    let mut v = piece.window_vertex(i);
+                    if let Some(dz) = dz {
+                        v.z = (v.z + dz).clamp(0.0, 1.0);
+                    }
+                    v
+                };
                 let n = piece.len();
-                for (k, v) in piece.iter().enumerate().filter(|(_, v)| v.edge_flag) {
+                for k in (0..n).filter(|&k| piece.edge_flag(k)) {
                     if mode == PolygonMode::Line {
-                        let (a, b) = (at(v), at(&piece[(k + 1) % n]));
+                        let (a, b) = (at(k), at((k + 1) % n));
                         sink.line(&a, &b, flat, &mut stipple, front);
                     } else {
-                        let mut p = at(v);
+                        let mut p = at(k);
                         if let Some(provoking) = flat {
-                            p.varyings[..FLAT_VARYINGS].copy_from_slice(&provoking[..FLAT_VARYINGS]);
+                            p.varyings[..FLAT_VARYINGS].copy_from_slice(provoking);
                         }
                         sink.point(&p, front);
                     }
@@ -311,7 +415,6 @@ mod tests {
     use crate::pipeline::backend::{self, RasterState};
     use crate::pipeline::clear::PixelRect;
     use crate::pipeline::fragment::FragmentState;
-    use crate::pipeline::vertex::MAX_VARYINGS;
 
     fn wv(x: f32, y: f32, z: f32) -> WindowVertex {
         WindowVertex { x, y, z, inv_w: 1.0, varyings: [0.0; MAX_VARYINGS], edge_flag: true }
@@ -319,6 +422,7 @@ mod tests {
 
     fn pieces(polys: &[&[WindowVertex]]) -> Pieces {
         let mut p = Pieces::default();
+        p.clear(1);
         for poly in polys {
             p.push(poly.iter().copied());
         }
@@ -332,7 +436,7 @@ mod tests {
     }
 
     impl PrimitiveSink for Collect {
-        fn triangle(&mut self, v: [&WindowVertex; 3], flat: Option<&Varyings>, front: bool) {
+        fn triangle<V: TriangleVertex>(&mut self, v: [&V; 3], flat: Option<&FlatColors>, front: bool) {
             let out = &mut self.out;
             backend::triangle_fragments(&self.state, v, flat, front, self.state.bounds, |f| {
                 out.push((f.x, f.y, f.z, f.front_facing))
@@ -342,7 +446,7 @@ mod tests {
             &mut self,
             a: &WindowVertex,
             b: &WindowVertex,
-            flat: Option<&Varyings>,
+            flat: Option<&FlatColors>,
             counter: &mut raster::line::StippleCounter,
             front: bool,
         ) {

@@ -42,19 +42,20 @@ impl Viewport {
     /// output.
     #[inline]
     pub fn to_window_parts(&self, position: Vec4, varyings: &[f32], edge_flag: bool) -> WindowVertex {
+        let [x, y, z, inv_w] = self.window_header(position);
+        let mut window = WindowVertex { x, y, z, inv_w, varyings: [0.0; MAX_VARYINGS], edge_flag };
+        window.varyings[..varyings.len()].copy_from_slice(varyings);
+        window
+    }
+
+    /// Window x, y, z and 1/w of clip-space `position`, exactly as
+    /// [`to_window`](Self::to_window) computes them: the header of a packed vertex.
+    #[inline]
+    pub fn window_header(&self, position: Vec4) -> [f32; 4] {
         let inv_w = 1.0 / position.w;
         let ndc = position.truncate() * inv_w;
         let [x, y] = self.ndc_to_window_xy(ndc.x, ndc.y);
-        let mut window = WindowVertex {
-            x,
-            y,
-            z: ndc.z * 0.5 * (self.far - self.near) + 0.5 * (self.near + self.far),
-            inv_w,
-            varyings: [0.0; MAX_VARYINGS],
-            edge_flag,
-        };
-        window.varyings[..varyings.len()].copy_from_slice(varyings);
-        window
+        [x, y, ndc.z * 0.5 * (self.far - self.near) + 0.5 * (self.near + self.far), inv_w]
     }
 
     /// The window x and y of a clip-space position (w ≠ 0), exactly as

@@ -41,9 +41,8 @@
 //! **Smooth lines.** `GL_LINE_SMOOTH` is accepted and stored, and lines are drawn
 //! aliased (a documented fallback: no coverage → alpha).
 
-use super::Fragment;
+use super::{FLAT_VARYINGS, FlatColors, Fragment};
 use crate::pipeline::clear::PixelRect;
-use crate::pipeline::vertex::Varyings;
 use crate::pipeline::viewport::WindowVertex;
 
 /// Fractional bits of the grid parallelogram corners snap to (the triangle grid).
@@ -95,13 +94,13 @@ impl StippleCounter {
     }
 }
 
-/// Rasterizes segment a → b with width 1 and no stipple. `flat` replaces the first n
-/// varyings (flat shading).
+/// Rasterizes segment a → b with width 1 and no stipple. `flat` replaces the
+/// interpolated colours (flat shading).
 pub fn rasterize(
     a: &WindowVertex,
     b: &WindowVertex,
     count: usize,
-    flat: Option<(&Varyings, usize)>,
+    flat: Option<&FlatColors>,
     bounds: PixelRect,
     emit: impl FnMut(&Fragment),
 ) {
@@ -115,7 +114,7 @@ pub fn rasterize_styled(
     a: &WindowVertex,
     b: &WindowVertex,
     count: usize,
-    flat: Option<(&Varyings, usize)>,
+    flat: Option<&FlatColors>,
     style: &LineStyle,
     counter: &mut StippleCounter,
     bounds: PixelRect,
@@ -188,16 +187,11 @@ struct Segment<'a> {
     b: &'a WindowVertex,
     x_major: bool,
     count: usize,
-    flat: Option<(&'a Varyings, usize)>,
+    flat: Option<&'a FlatColors>,
 }
 
 impl<'a> Segment<'a> {
-    fn new(
-        a: &'a WindowVertex,
-        b: &'a WindowVertex,
-        count: usize,
-        flat: Option<(&'a Varyings, usize)>,
-    ) -> Self {
+    fn new(a: &'a WindowVertex, b: &'a WindowVertex, count: usize, flat: Option<&'a FlatColors>) -> Self {
         Segment { a, b, x_major: (b.x - a.x).abs() >= (b.y - a.y).abs(), count, flat }
     }
 
@@ -213,8 +207,8 @@ impl<'a> Segment<'a> {
         for k in 0..self.count {
             frag.varyings[k] = (wa * a.varyings[k] + wb * b.varyings[k]) * inv_sum;
         }
-        if let Some((provoking, n)) = self.flat {
-            frag.varyings[..n].copy_from_slice(&provoking[..n]);
+        if let Some(provoking) = self.flat {
+            frag.varyings[..FLAT_VARYINGS].copy_from_slice(provoking);
         }
         frag.x = x as usize;
         frag.y = y as usize;

@@ -11,7 +11,14 @@ pub mod line;
 pub mod point;
 pub mod triangle;
 
-use super::vertex::Varyings;
+use super::vertex::{Varyings, slot};
+
+/// The varyings flat shading takes from the provoking vertex: both colours (GL 2.1
+/// §2.14.7; the fog coordinate and texture coordinates still interpolate).
+pub const FLAT_VARYINGS: usize = slot::FOG;
+
+/// A provoking vertex's colours, which replace the interpolated ones under flat shading.
+pub type FlatColors = [f32; FLAT_VARYINGS];
 
 /// One fragment.
 #[derive(Debug, Clone, Copy)]

@@ -29,7 +29,7 @@
 //! that produced it — which is what keeps the binned back end bit-identical to the
 //! immediate one and a scalar evaluation equal to a lane-wise one.
 
-use super::Fragment;
+use super::{FLAT_VARYINGS, FlatColors, Fragment};
 use crate::pipeline::clear::PixelRect;
 use crate::pipeline::vertex::{MAX_VARYINGS, Varyings};
 use crate::pipeline::viewport::WindowVertex;
@@ -61,15 +61,15 @@ pub fn is_bottom_left(dx: i64, dy: i64) -> bool {
 }
 
 /// What triangle set-up reads of a vertex: its window position, 1/w and leading
-/// varyings. A [`WindowVertex`], or a vertex packed by the binned back end
-/// ([`PackedVertex`]).
+/// varyings. A [`WindowVertex`], a vertex packed by set-up or the binned back end
+/// ([`PackedVertex`]), or one of those with its depth offset ([`OffsetVertex`]).
 pub trait TriangleVertex {
     fn x(&self) -> f32;
     fn y(&self) -> f32;
     fn z(&self) -> f32;
     fn inv_w(&self) -> f32;
-    /// Varying `k`, for `k` below the count set-up was asked for.
-    fn varying(&self, k: usize) -> f32;
+    /// The leading varyings it holds: at least as many as set-up is asked for.
+    fn varyings(&self) -> &[f32];
 }
 
 impl TriangleVertex for WindowVertex {
@@ -85,14 +85,17 @@ impl TriangleVertex for WindowVertex {
     fn inv_w(&self) -> f32 {
         self.inv_w
     }
-    fn varying(&self, k: usize) -> f32 {
-        self.varyings[k]
+    fn varyings(&self) -> &[f32] {
+        &self.varyings
     }
 }
 
 /// A vertex as x, y, z, 1/w and then its varyings, in one slice.
 #[derive(Debug, Clone, Copy)]
 pub struct PackedVertex<'a>(pub &'a [f32]);
+
+/// Floats a packed vertex keeps before its varyings: x, y, z, 1/w.
+pub const PACKED_HEADER: usize = 4;
 
 impl TriangleVertex for PackedVertex<'_> {
     fn x(&self) -> f32 {
@@ -107,8 +110,34 @@ impl TriangleVertex for PackedVertex<'_> {
     fn inv_w(&self) -> f32 {
         self.0[3]
     }
-    fn varying(&self, k: usize) -> f32 {
-        self.0[4 + k]
+    fn varyings(&self) -> &[f32] {
+        &self.0[PACKED_HEADER..]
+    }
+}
+
+/// A vertex with polygon offset `dz` added to its depth, clamped to [0, 1] (GL 2.1
+/// §3.5.5; Mesa clamps per vertex).
+#[derive(Debug, Clone, Copy)]
+pub struct OffsetVertex<'a, V> {
+    pub vertex: &'a V,
+    pub dz: f32,
+}
+
+impl<V: TriangleVertex> TriangleVertex for OffsetVertex<'_, V> {
+    fn x(&self) -> f32 {
+        self.vertex.x()
+    }
+    fn y(&self) -> f32 {
+        self.vertex.y()
+    }
+    fn z(&self) -> f32 {
+        (self.vertex.z() + self.dz).clamp(0.0, 1.0)
+    }
+    fn inv_w(&self) -> f32 {
+        self.vertex.inv_w()
+    }
+    fn varyings(&self) -> &[f32] {
+        self.vertex.varyings()
     }
 }
 
@@ -222,9 +251,8 @@ pub struct Triangle {
     /// The first [`Triangle::varying_count`] varyings' planes.
     pub varyings: [Plane; MAX_VARYINGS],
     pub varying_count: usize,
-    /// Flat shading: the provoking vertex's first `n` varyings replace the interpolated
-    /// ones.
-    pub flat: Option<(Varyings, usize)>,
+    /// Flat shading: the provoking vertex's colours replace the interpolated ones.
+    pub flat: Option<FlatColors>,
     pub front_facing: bool,
 }
 
@@ -236,7 +264,7 @@ impl Triangle {
     pub fn new<V: TriangleVertex>(
         v: [&V; 3],
         count: usize,
-        flat: Option<(&Varyings, usize)>,
+        flat: Option<&FlatColors>,
         front_facing: bool,
         bounds: PixelRect,
     ) -> Option<Self> {
@@ -301,11 +329,15 @@ impl Triangle {
         let inv_w = (!affine).then(|| plane(each(&|v| v.inv_w() as f64)));
         let varying_count = count.min(MAX_VARYINGS);
         let mut varyings = [Plane::default(); MAX_VARYINGS];
+        let attributes = [v[0].varyings(), v[1].varyings(), v[2].varyings()];
+        // A vertex holding fewer varyings than asked (never, by construction) reads 0.
+        let varying = |i: usize, k: usize| attributes[i].get(k).copied().unwrap_or(0.0) as f64;
         for (k, out) in varyings.iter_mut().enumerate().take(varying_count) {
             *out = if affine {
-                plane(each(&|v| v.varying(k) as f64))
+                plane([varying(0, k), varying(1, k), varying(2, k)])
             } else {
-                plane(each(&|v| v.varying(k) as f64 * v.inv_w() as f64))
+                let w = |i: usize| varying(i, k) * v[i].inv_w() as f64;
+                plane([w(0), w(1), w(2)])
             };
         }
         Some(Triangle {
@@ -316,7 +348,7 @@ impl Triangle {
             inv_w,
             varyings,
             varying_count,
-            flat: flat.map(|(f, n)| (*f, n.min(MAX_VARYINGS))),
+            flat: flat.copied(),
             front_facing,
         })
     }
@@ -396,8 +428,8 @@ impl Triangle {
                 }
             }
         }
-        if let Some((provoking, n)) = &self.flat {
-            out[..*n].copy_from_slice(&provoking[..*n]);
+        if let Some(provoking) = &self.flat {
+            out[..FLAT_VARYINGS].copy_from_slice(provoking);
         }
     }
 }
@@ -439,7 +471,7 @@ fn stipple_mask(pattern: &[u32; 32], bx: usize, by: usize) -> u64 {
 pub fn fragments(
     v: [&WindowVertex; 3],
     count: usize,
-    flat: Option<(&Varyings, usize)>,
+    flat: Option<&FlatColors>,
     bounds: PixelRect,
     mut emit: impl FnMut(usize, usize, f32, &Varyings),
 ) {
@@ -615,10 +647,10 @@ mod tests {
     fn flat_varyings_come_from_the_provoking_vertex() {
         let bounds = PixelRect { x0: 0, y0: 0, x1: 8, y1: 8 };
         let (a, b, c) = (wv(0.0, 0.0, 0.0), wv(8.0, 0.0, 1.0), wv(0.0, 8.0, 0.5));
-        let mut provoking = [0.0; MAX_VARYINGS];
+        let mut provoking = [0.0; FLAT_VARYINGS];
         provoking[0] = 0.75;
         let mut values = Vec::new();
-        fragments([&a, &b, &c], 1, Some((&provoking, 1)), bounds, |_, _, _, v| values.push(v[0]));
+        fragments([&a, &b, &c], 1, Some(&provoking), bounds, |_, _, _, v| values.push(v[0]));
         assert!(!values.is_empty() && values.iter().all(|&v| v == 0.75));
     }
 }
