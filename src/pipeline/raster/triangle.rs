@@ -200,27 +200,11 @@ impl Edge {
     }
 
     /// The coverage bits of this edge over rows `rows` of the block at (x, y), whose
-    /// `E + bias` runs from `lo` to `hi` ([`Edge::range_over_block`]).
-    #[inline(always)]
-    fn mask_over_block(&self, x: i64, y: i64, lo: i64, hi: i64, rows: std::ops::Range<usize>) -> u64 {
+    /// `E + bias` runs from `lo` to `hi` ([`Edge::range_over_block`]), for edges too
+    /// long for [`EdgeRows`]' 32-bit lanes.
+    #[inline(never)]
+    fn wide_mask_over_block(&self, x: i64, y: i64, rows: std::ops::Range<usize>) -> u64 {
         let corner = self.at(x, y) + self.bias;
-        // Every value over the block lies in [lo, hi]; when that is narrower than 2^31
-        // (edges shorter than about 1000 pixels) the whole test runs in 32-bit lanes.
-        let limit = 1i64 << 30;
-        if lo >= -limit && hi < limit {
-            let (corner, sx, sy) = (corner as i32, self.step_x as i32, self.step_y as i32);
-            let columns: [i32; BLOCK] = std::array::from_fn(|lx| lx as i32 * sx);
-            let mut mask = 0u64;
-            for ly in rows {
-                let row = corner + ly as i32 * sy;
-                let mut bits = 0u64;
-                for (lx, column) in columns.iter().enumerate() {
-                    bits |= ((row + column > 0) as u64) << lx;
-                }
-                mask |= bits << (ly * BLOCK);
-            }
-            return mask;
-        }
         let mut mask = 0u64;
         let mut row = corner + rows.start as i64 * self.step_y;
         for ly in rows {
@@ -230,6 +214,98 @@ impl Edge {
                 e += self.step_x;
             }
             row += self.step_y;
+        }
+        mask
+    }
+}
+
+/// Up to three edges crossing one block, tested together in 32-bit lanes: each edge's
+/// `E + bias` at the block's corner and its steps. Valid when every value over the block
+/// lies within ±2^30 (edges shorter than about 1000 pixels), so no lane overflows.
+struct EdgeRows {
+    corner: [i32; 3],
+    step_x: [i32; 3],
+    step_y: [i32; 3],
+    count: usize,
+}
+
+/// Every `E + bias` over a block within ±LANE_LIMIT fits [`EdgeRows`]' lanes.
+const LANE_LIMIT: i64 = 1 << 30;
+
+impl EdgeRows {
+    /// The pixels of rows `rows` inside every edge: bit `8·ly + lx`.
+    #[inline(always)]
+    fn mask(&self, rows: std::ops::Range<usize>) -> u64 {
+        match self.count {
+            1 => self.mask_of::<1>(rows),
+            2 => self.mask_of::<2>(rows),
+            _ => self.mask_of::<3>(rows),
+        }
+    }
+
+    /// Each row of 8 pixels as two 4-lane halves: add the row step, compare with 0, AND
+    /// over the edges, then one sign-bit gather per half (SSE2, baseline on x86-64).
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    #[inline(always)]
+    fn mask_of<const N: usize>(&self, rows: std::ops::Range<usize>) -> u64 {
+        // SAFETY: the intrinsics need SSE2 alone, which this build targets (cfg above).
+        unsafe { self.mask_of_sse2::<N>(rows) }
+    }
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    #[target_feature(enable = "sse2")]
+    #[inline]
+    fn mask_of_sse2<const N: usize>(&self, rows: std::ops::Range<usize>) -> u64 {
+        use std::arch::x86_64::*;
+        let zero = _mm_setzero_si128();
+        let mut lo = [zero; N];
+        let mut hi = [zero; N];
+        let mut step = [zero; N];
+        for e in 0..N {
+            let (c, sx, sy) = (self.corner[e], self.step_x[e], self.step_y[e]);
+            let first = c.wrapping_add((rows.start as i32).wrapping_mul(sy));
+            lo[e] = _mm_add_epi32(_mm_set1_epi32(first), _mm_set_epi32(3 * sx, 2 * sx, sx, 0));
+            hi[e] = _mm_add_epi32(lo[e], _mm_set1_epi32(4 * sx));
+            step[e] = _mm_set1_epi32(sy);
+        }
+        let mut mask = 0u64;
+        for ly in rows {
+            let (mut in_lo, mut in_hi) = (_mm_set1_epi32(-1), _mm_set1_epi32(-1));
+            for e in 0..N {
+                in_lo = _mm_and_si128(in_lo, _mm_cmpgt_epi32(lo[e], zero));
+                in_hi = _mm_and_si128(in_hi, _mm_cmpgt_epi32(hi[e], zero));
+                lo[e] = _mm_add_epi32(lo[e], step[e]);
+                hi[e] = _mm_add_epi32(hi[e], step[e]);
+            }
+            let bits =
+                _mm_movemask_ps(_mm_castsi128_ps(in_lo)) | (_mm_movemask_ps(_mm_castsi128_ps(in_hi)) << 4);
+            mask |= (bits as u64) << (ly * BLOCK);
+        }
+        mask
+    }
+
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    #[inline(always)]
+    fn mask_of<const N: usize>(&self, rows: std::ops::Range<usize>) -> u64 {
+        self.mask_of_portable::<N>(rows)
+    }
+
+    /// [`EdgeRows::mask_of`] in plain Rust: the form for targets without SSE2, and the
+    /// reference the SSE2 form is tested against.
+    #[cfg_attr(all(target_arch = "x86_64", target_feature = "sse2"), allow(dead_code))]
+    fn mask_of_portable<const N: usize>(&self, rows: std::ops::Range<usize>) -> u64 {
+        let mut mask = 0u64;
+        for ly in rows {
+            let mut bits = 0xFFu64;
+            for e in 0..N {
+                let row = self.corner[e] + ly as i32 * self.step_y[e];
+                let mut edge_bits = 0u64;
+                for lx in 0..BLOCK {
+                    edge_bits |= ((row + lx as i32 * self.step_x[e] > 0) as u64) << lx;
+                }
+                bits &= edge_bits;
+            }
+            mask |= bits << (ly * BLOCK);
         }
         mask
     }
@@ -367,6 +443,9 @@ impl Triangle {
             while bx < r.x1 {
                 let columns = columns_mask(r.x0.saturating_sub(bx), (r.x1 - bx).min(BLOCK));
                 let mut mask = rows & columns;
+                // Each edge's range over the block: wholly outside rejects the block,
+                // wholly inside needs no test, crossing edges are tested per pixel.
+                let mut crossing = EdgeRows { corner: [0; 3], step_x: [0; 3], step_y: [0; 3], count: 0 };
                 for edge in &self.edges {
                     let (lo, hi) = edge.range_over_block(bx as i64, by as i64);
                     if hi <= 0 {
@@ -374,8 +453,19 @@ impl Triangle {
                         break;
                     }
                     if lo <= 0 {
-                        mask &= edge.mask_over_block(bx as i64, by as i64, lo, hi, row_range.clone());
+                        if lo >= -LANE_LIMIT && hi < LANE_LIMIT {
+                            let n = crossing.count;
+                            crossing.corner[n] = (edge.at(bx as i64, by as i64) + edge.bias) as i32;
+                            crossing.step_x[n] = edge.step_x as i32;
+                            crossing.step_y[n] = edge.step_y as i32;
+                            crossing.count += 1;
+                        } else {
+                            mask &= edge.wide_mask_over_block(bx as i64, by as i64, row_range.clone());
+                        }
                     }
+                }
+                if mask != 0 && crossing.count > 0 {
+                    mask &= crossing.mask(row_range.clone());
                 }
                 if let (Some(pattern), true) = (stipple, mask != 0) {
                     mask &= stipple_mask(pattern, bx, by);
@@ -574,6 +664,36 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn lane_edge_masks_match_the_plain_form() {
+        let mut seed = 7u32;
+        let mut next = move |range: i32| {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 4) as i32 % range
+        };
+        let mut seen = 0u64;
+        for _ in 0..20_000 {
+            // Steps up to 2^20 and corners near 0, as edges crossing a block have.
+            let step = |next: &mut dyn FnMut(i32) -> i32| next(1 << 21) - (1 << 20);
+            let edges = EdgeRows {
+                corner: [0; 3].map(|_| next(1 << 23) - (1 << 22)),
+                step_x: [0; 3].map(|_| step(&mut next)),
+                step_y: [0; 3].map(|_| step(&mut next)),
+                count: 1 + next(3) as usize,
+            };
+            let from = next(8) as usize;
+            let rows = from..from + next(9 - from as i32) as usize;
+            let expected = match edges.count {
+                1 => edges.mask_of_portable::<1>(rows.clone()),
+                2 => edges.mask_of_portable::<2>(rows.clone()),
+                _ => edges.mask_of_portable::<3>(rows.clone()),
+            };
+            assert_eq!(edges.mask(rows), expected);
+            seen |= expected;
+        }
+        assert_eq!(seen, u64::MAX, "every bit is exercised");
     }
 
     #[test]
