@@ -108,12 +108,9 @@ impl Gl {
         let raster = state.raster_state();
         let (vertices, scratch) = (&self.immediate_vertices, &mut self.draw_scratch);
         match self.raster_backend {
-            RasterBackend::Immediate => draw::run(
-                &state,
-                vertices,
-                scratch,
-                &mut Immediate { target: self.fb.target(), state: &raster },
-            ),
+            RasterBackend::Immediate => {
+                draw::run(&state, vertices, scratch, &mut Immediate::new(self.fb.target(), &raster))
+            }
             RasterBackend::Binned => {
                 draw::run(&state, vertices, scratch, &mut self.bins.record(&mut self.fb, &raster))
             }

@@ -27,7 +27,7 @@ use super::clear::PixelRect;
 use super::fragment::{self, FragmentState};
 use super::framebuffer::RenderTarget;
 use super::quad::Kernel;
-use super::raster::triangle::TriangleVertex;
+use super::raster::triangle::{Triangle, TriangleVertex};
 use super::raster::{self, Fragment, line::StippleCounter};
 use super::viewport::WindowVertex;
 use crate::state::polygon::STIPPLE_SIZE;
@@ -113,8 +113,9 @@ fn faced(front: bool, f: &Fragment, emit: &mut impl FnMut(&Fragment)) {
 }
 
 /// Rasterizes a filled triangle into `target`, fragments inside `bounds` only, polygon
-/// stipple applied: set-up once, then its 8×8 blocks through the draw's fragment core
-/// loop (`quad.rs`).
+/// stipple applied: set-up once (into `scratch`, storage reused from triangle to
+/// triangle), then its 8×8 blocks through the draw's fragment core loop (`quad.rs`).
+#[allow(clippy::too_many_arguments)]
 pub fn triangle<V: TriangleVertex>(
     state: &RasterState,
     v: [&V; 3],
@@ -122,12 +123,16 @@ pub fn triangle<V: TriangleVertex>(
     front: bool,
     bounds: PixelRect,
     target: &mut RenderTarget,
+    scratch: &mut Triangle,
 ) {
     let count = state.kernel.varyings_needed(state.varying_count);
-    let Some(tri) = raster::triangle::Triangle::new(v, count, flat, front, bounds) else { return };
-    let shader = state.kernel.shader(&tri);
+    if !scratch.set_up(v, count, flat, front, bounds) {
+        return;
+    }
+    let tri = &*scratch;
+    let shader = state.kernel.shader(tri);
     tri.walk(state.polygon_stipple.as_ref(), |bx, by, mask| {
-        shader(target, &state.fragment, &tri, bx, by, mask)
+        shader(target, &state.fragment, tri, bx, by, mask)
     });
 }
 
@@ -178,13 +183,21 @@ pub fn point_fragments(
 
 /// The reference back end: every primitive is rasterized as it arrives.
 pub struct Immediate<'a> {
-    pub target: RenderTarget<'a>,
-    pub state: &'a RasterState,
+    target: RenderTarget<'a>,
+    state: &'a RasterState,
+    /// Set-up storage, reused from triangle to triangle.
+    triangle: Triangle,
+}
+
+impl<'a> Immediate<'a> {
+    pub fn new(target: RenderTarget<'a>, state: &'a RasterState) -> Self {
+        Immediate { target, state, triangle: Triangle::default() }
+    }
 }
 
 impl PrimitiveSink for Immediate<'_> {
     fn triangle<V: TriangleVertex>(&mut self, v: [&V; 3], flat: Option<&FlatColors>, front: bool) {
-        triangle(self.state, v, flat, front, self.state.bounds, &mut self.target);
+        triangle(self.state, v, flat, front, self.state.bounds, &mut self.target, &mut self.triangle);
     }
 
     fn line(

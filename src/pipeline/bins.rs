@@ -37,7 +37,7 @@ use super::fragment;
 use super::framebuffer::{Framebuffer, RenderTarget};
 use super::raster::line::StippleCounter;
 use super::raster::point::{PointStyle, width_of};
-use super::raster::triangle::{PACKED_HEADER, PackedVertex, TriangleVertex};
+use super::raster::triangle::{PACKED_HEADER, PackedVertex, Triangle, TriangleVertex};
 use super::vertex::{MAX_VARYINGS, slot};
 use super::viewport::WindowVertex;
 
@@ -212,17 +212,18 @@ impl Bins {
     /// Shades the tiles of row `row` into `band`, its framebuffer rows.
     fn shade_tile_row(&self, band: &mut RenderTarget, row: usize) {
         let y0 = row * TILE;
+        let mut triangle = Triangle::default();
         for (column, bin) in self.tile_row(row).iter().enumerate() {
             let x0 = column * TILE;
             let tile =
                 PixelRect { x0, y0, x1: (x0 + TILE).min(self.width), y1: (y0 + TILE).min(self.height) };
             for &p in bin {
-                self.rasterize(band, &self.primitives[p as usize], tile);
+                self.rasterize(band, &self.primitives[p as usize], tile, &mut triangle);
             }
         }
     }
 
-    fn rasterize(&self, fb: &mut RenderTarget, p: &Recorded, tile: PixelRect) {
+    fn rasterize(&self, fb: &mut RenderTarget, p: &Recorded, tile: PixelRect, triangle: &mut Triangle) {
         let state = &self.states[p.state as usize];
         let bounds = intersect(state.bounds, tile);
         let stride = VERTEX_HEADER + p.varyings as usize;
@@ -233,7 +234,15 @@ impl Bins {
         match p.shape {
             Shape::Triangle => {
                 let packed = |i: usize| PackedVertex(&data[i * stride..(i + 1) * stride]);
-                backend::triangle(state, [&packed(0), &packed(1), &packed(2)], flat, p.front, bounds, fb)
+                backend::triangle(
+                    state,
+                    [&packed(0), &packed(1), &packed(2)],
+                    flat,
+                    p.front,
+                    bounds,
+                    fb,
+                    triangle,
+                )
             }
             Shape::Line { mut counter } => {
                 let (a, b) = (vertex(0), vertex(1));
@@ -272,9 +281,15 @@ fn pixel_box<V: TriangleVertex>(vertices: &[&V], margin: f32, bounds: PixelRect)
         }
         (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
     }
-    // Saturating casts; clamping to the bounds keeps the result inside the window.
-    let lo = |c: f32, b0: usize, b1: usize| ((c - margin).floor().max(0.0) as usize).clamp(b0, b1);
-    let hi = |c: f32, b0: usize, b1: usize| ((c + margin).ceil().max(0.0) as usize).clamp(b0, b1);
+    // Saturating casts; clamping to the bounds keeps the result inside the window. For
+    // values ≥ 0 the cast is the floor, and the ceiling one more unless exact (without
+    // `floor`/`ceil`, library calls on baseline x86-64).
+    let lo = |c: f32, b0: usize, b1: usize| ((c - margin).max(0.0) as usize).clamp(b0, b1);
+    let hi = |c: f32, b0: usize, b1: usize| {
+        let c = (c + margin).max(0.0);
+        let floor = c as usize;
+        floor.saturating_add(((floor as f32) < c) as usize).clamp(b0, b1)
+    };
     PixelRect {
         x0: lo(x0, bounds.x0, bounds.x1),
         y0: lo(y0, bounds.y0, bounds.y1),

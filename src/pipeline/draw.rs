@@ -14,6 +14,7 @@ use super::clear::PixelRect;
 use super::clip::{self, ClipPlanes};
 use super::fragment::FragmentState;
 use super::raster;
+use super::raster::triangle::WindowParts;
 use super::setup::{self, PolygonSetup};
 use super::vertex::{self, ClipVertex, FixedFunctionVertex, ShadedBatch, VertexBatch, slot};
 use super::viewport::Viewport;
@@ -67,6 +68,8 @@ pub struct Scratch {
     outcodes: Vec<u32>,
     polygon: Vec<ClipVertex>,
     spare: Vec<ClipVertex>,
+    /// Each shaded vertex's window x, y, z and 1/w.
+    windows: Vec<[f32; 4]>,
     pieces: setup::Pieces,
     /// A back-facing polygon's pieces with their back colours (two-sided lighting).
     back_pieces: setup::Pieces,
@@ -110,9 +113,14 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
     if !draw.has_effect() {
         return;
     }
-    let Scratch { shaded, outcodes, polygon, spare, pieces, back_pieces, indices } = scratch;
+    let Scratch { shaded, outcodes, windows, polygon, spare, pieces, back_pieces, indices } = scratch;
     vertex::run(&draw.vertex, vertices, shaded);
     let shaded = &*shaded;
+    // Each vertex's window x, y, z and 1/w, worked out once (meaningful for the
+    // vertices inside every clip plane with w > 0, the only ones read).
+    windows.clear();
+    windows.extend(shaded.positions.iter().map(|&p| draw.viewport.window_header(p)));
+    let windows = &*windows;
     let count = draw.varying_count;
     let two_sided = draw.vertex.lighting.as_ref().is_some_and(|l| l.two_sided);
     let planes = &draw.clip_planes;
@@ -123,6 +131,12 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
     let window = |i: u32, edge_flag: bool| {
         let i = i as usize;
         draw.viewport.to_window_parts(shaded.positions[i], shaded.varyings(i), edge_flag)
+    };
+    // Vertex i straight from the vertex stage's output, when it needs no clipping.
+    let unclipped = |i: u32| {
+        let i = i as usize;
+        (outcodes[i] == 0 && shaded.positions[i].w > 0.0)
+            .then(|| WindowParts { header: windows[i], varyings: shaded.varyings(i) })
     };
     // The line stipple counter: reset here (glBegin) and before each independent line,
     // running on through strips and loops (GL 2.1 §3.4.2).
@@ -152,6 +166,44 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
         }
         Primitive::Polygon { vertices: ids, provoking, edge_flags } => {
             let setup = &draw.polygon;
+            let quad = ids.len() == 4 && matches!(draw.mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
+            let other_diagonal = quad && (batch_needs_clipping || setup.splits_quads_like_mesa_pipeline());
+            // The common case first: a triangle or quad wholly inside the clip volume,
+            // filled with no offset and its own colours, goes to the back end as the
+            // vertex stage left it, with what the general path below would give it.
+            if ids.len() <= 4 && !other_diagonal {
+                let mut corners = [WindowParts { header: [0.0; 4], varyings: &[] }; 4];
+                let mut inside = true;
+                for (corner, &i) in corners.iter_mut().zip(ids) {
+                    match unclipped(i) {
+                        Some(v) => *corner = v,
+                        None => inside = false,
+                    }
+                }
+                let c = &corners[..ids.len()];
+                // Facing as `projected_facing` decides it; a non-finite area goes the
+                // general way.
+                let area = if inside {
+                    setup::twice_area(c.iter().map(|v| [v.header[0], v.header[1]]))
+                } else {
+                    f64::NAN
+                };
+                if area.is_finite() {
+                    let face = setup.face(area);
+                    if setup.culls(face) {
+                        return;
+                    }
+                    if setup.fills_plainly(face) && !(two_sided && face == setup::Face::Back) {
+                        let flat =
+                            draw.flat_shading.then(|| flat_colors(shaded.varyings(provoking as usize)));
+                        let front = face == setup::Face::Front;
+                        for k in 1..c.len() - 1 {
+                            sink.triangle([&c[0], &c[k], &c[k + 1]], flat.as_ref(), front);
+                        }
+                        return;
+                    }
+                }
+            }
             // Facing from the projected polygon when no vertex is behind the eye: a
             // polygon culled then is never clipped (the rule is set-up's, setup.rs).
             let positions = ids.iter().map(|&i| shaded.positions[i as usize]);
@@ -160,8 +212,6 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
                 return;
             }
             let flat = draw.flat_shading.then(|| flat_colors(shaded.varyings(provoking as usize)));
-            let quad = ids.len() == 4 && matches!(draw.mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
-            let other_diagonal = quad && (batch_needs_clipping || setup.splits_quads_like_mesa_pipeline());
             // Each triangle is clipped on its own: colours stay planar over it, so the
             // clipped piece interpolates exactly as the whole triangle would. Its edge
             // flags mark the polygon's boundary edges (§2.6.2): the vertices' flags

@@ -165,6 +165,13 @@ impl PolygonSetup {
         self.cull[face.index()]
     }
 
+    /// Whether a polygon of face `face` is drawn filled with no depth offset: then its
+    /// triangles go to the back end as they are.
+    pub fn fills_plainly(&self, face: Face) -> bool {
+        let mode = self.mode[face.index()];
+        mode == PolygonMode::Fill && !self.offset.applies(mode)
+    }
+
     /// Whether Mesa (llvmpipe, the reference) draws this draw's quads through its draw
     /// pipeline, which splits a quad along its other diagonal (see the draw's
     /// `triangles_of`): it does for unfilled polygons and for polygon stipple, besides
@@ -177,7 +184,7 @@ impl PolygonSetup {
 
 /// Twice the signed area of the polygon through `points`, in f64 (a fan around the
 /// first point, so large coordinates keep their precision).
-fn twice_area(mut points: impl Iterator<Item = [f32; 2]>) -> f64 {
+pub fn twice_area(mut points: impl Iterator<Item = [f32; 2]>) -> f64 {
     let Some([x0, y0]) = points.next() else { return 0.0 };
     let (x0, y0) = (x0 as f64, y0 as f64);
     let mut sum = 0.0;

@@ -198,14 +198,15 @@ pub enum AttributeValue {
     Material(u32),
 }
 
-/// [`AttributeValue::Normal`]'s bit.
+/// [`AttributeValue::Color`]'s and [`AttributeValue::Normal`]'s bits.
+const COLOR_BIT: u16 = 1;
 const NORMAL_BIT: u16 = 1 << 2;
 
 impl AttributeValue {
     /// The attribute's bit in [`VertexBatch::varying`]: texture unit u is bit 6 + u.
     fn bit(&self) -> u16 {
         match *self {
-            AttributeValue::Color(_) => 1,
+            AttributeValue::Color(_) => COLOR_BIT,
             AttributeValue::SecondaryColor(_) => 1 << 1,
             AttributeValue::Normal(_) => NORMAL_BIT,
             AttributeValue::FogCoord(_) => 1 << 3,
@@ -293,10 +294,15 @@ impl VertexBatch {
         self.positions.try_reserve(1)?;
         match self.varying {
             0 => {}
-            // The common case of lit meshes: only the normal varies.
+            // The common cases of lit and of coloured meshes: only the normal, or
+            // only the colour, varies.
             NORMAL_BIT => {
                 self.normal.per_vertex.try_reserve(1)?;
                 self.normal.per_vertex.push(current.normal);
+            }
+            COLOR_BIT => {
+                self.color.per_vertex.try_reserve(1)?;
+                self.color.per_vertex.push(current.color);
             }
             _ => self.push_varying(current)?,
         }

@@ -115,6 +115,32 @@ impl TriangleVertex for PackedVertex<'_> {
     }
 }
 
+/// A vertex as its window x, y, z and 1/w and a slice of its varyings (the vertex
+/// stage's packed output), not copied together.
+#[derive(Debug, Clone, Copy)]
+pub struct WindowParts<'a> {
+    pub header: [f32; PACKED_HEADER],
+    pub varyings: &'a [f32],
+}
+
+impl TriangleVertex for WindowParts<'_> {
+    fn x(&self) -> f32 {
+        self.header[0]
+    }
+    fn y(&self) -> f32 {
+        self.header[1]
+    }
+    fn z(&self) -> f32 {
+        self.header[2]
+    }
+    fn inv_w(&self) -> f32 {
+        self.header[3]
+    }
+    fn varyings(&self) -> &[f32] {
+        self.varyings
+    }
+}
+
 /// A vertex with polygon offset `dz` added to its depth, clamped to [0, 1] (GL 2.1
 /// §3.5.5; Mesa clamps per vertex).
 #[derive(Debug, Clone, Copy)]
@@ -176,7 +202,7 @@ impl Plane {
 
 /// One edge function: `E(x, y) = at_origin + x·step_x + y·step_y` at the centre of
 /// window pixel (x, y); the pixel is inside when `E + bias > 0`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 struct Edge {
     at_origin: i64,
     step_x: i64,
@@ -332,11 +358,27 @@ pub struct Triangle {
     pub front_facing: bool,
 }
 
+impl Default for Triangle {
+    /// Storage for [`Triangle::set_up`]: nothing to draw.
+    fn default() -> Self {
+        Triangle {
+            edges: [Edge::default(); 3],
+            rect: PixelRect { x0: 0, y0: 0, x1: 0, y1: 0 },
+            origin: (0, 0),
+            z: Plane::default(),
+            inv_w: None,
+            varyings: [Plane::default(); MAX_VARYINGS],
+            varying_count: 0,
+            flat: None,
+            front_facing: true,
+        }
+    }
+}
+
 impl Triangle {
     /// Sets up triangle (v0, v1, v2), either orientation, for fragments inside
     /// `bounds`, with planes for its first `count` varyings; `None` when it is
     /// degenerate or covers no pixel centre of `bounds`' box.
-    #[inline]
     pub fn new<V: TriangleVertex>(
         v: [&V; 3],
         count: usize,
@@ -344,13 +386,29 @@ impl Triangle {
         front_facing: bool,
         bounds: PixelRect,
     ) -> Option<Self> {
+        let mut triangle = Triangle::default();
+        triangle.set_up(v, count, flat, front_facing, bounds).then_some(triangle)
+    }
+
+    /// [`Triangle::new`] into this triangle's storage (the drawing path reuses one per
+    /// back end or tile row, so a set-up writes only the planes it needs): false, and
+    /// the triangle unusable, when there is nothing to draw.
+    #[inline]
+    pub fn set_up<V: TriangleVertex>(
+        &mut self,
+        v: [&V; 3],
+        count: usize,
+        flat: Option<&FlatColors>,
+        front_facing: bool,
+        bounds: PixelRect,
+    ) -> bool {
         // Plain array expressions: `[T; 3]::map` is not always inlined, and this runs
         // once per triangle and tile.
         let snapped = |v: &V| (snap(v.x()), snap(v.y()));
         let p = [snapped(v[0]), snapped(v[1]), snapped(v[2])];
         let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
         if area == 0 {
-            return None;
+            return false;
         }
         // Walk a counter-clockwise order so "inside" is E > 0 on every edge.
         let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
@@ -369,7 +427,7 @@ impl Triangle {
         let y0 = to_pixel_lo(min_y).max(bounds.y0 as i64);
         let y1 = to_pixel_hi(max_y).min(bounds.y1 as i64 - 1);
         if x0 > x1 || y0 > y1 {
-            return None;
+            return false;
         }
         let rect = PixelRect { x0: x0 as usize, y0: y0 as usize, x1: x1 as usize + 1, y1: y1 as usize + 1 };
 
@@ -385,10 +443,12 @@ impl Triangle {
                 bias: is_bottom_left(dx, dy) as i64,
             }
         };
-        let edges = [edge(0), edge(1), edge(2)];
+        self.edges = [edge(0), edge(1), edge(2)];
+        self.rect = rect;
 
         // Planes over offsets from the origin pixel, in pixel units relative to p[0].
         let origin = (p[0].0 >> SUBPIXEL_BITS, p[0].1 >> SUBPIXEL_BITS);
+        self.origin = origin;
         let rel = |q: (i64, i64)| ((q.0 - p[0].0) as f64 / ONE as f64, (q.1 - p[0].1) as f64 / ONE as f64);
         let ((x1r, y1r), (x2r, y2r)) = (rel(p[1]), rel(p[2]));
         let inv_area = 1.0 / (x1r * y2r - x2r * y1r);
@@ -400,15 +460,14 @@ impl Triangle {
             Plane { c: (a[0] + dx * centre.0 + dy * centre.1) as f32, dx: dx as f32, dy: dy as f32 }
         };
         let each = |f: &dyn Fn(&V) -> f64| [f(v[0]), f(v[1]), f(v[2])];
-        let z = plane(each(&|v| v.z() as f64));
+        self.z = plane(each(&|v| v.z() as f64));
         let affine = v[0].inv_w() == v[1].inv_w() && v[0].inv_w() == v[2].inv_w();
-        let inv_w = (!affine).then(|| plane(each(&|v| v.inv_w() as f64)));
+        self.inv_w = (!affine).then(|| plane(each(&|v| v.inv_w() as f64)));
         let varying_count = count.min(MAX_VARYINGS);
-        let mut varyings = [Plane::default(); MAX_VARYINGS];
         let attributes = [v[0].varyings(), v[1].varyings(), v[2].varyings()];
         // A vertex holding fewer varyings than asked (never, by construction) reads 0.
         let varying = |i: usize, k: usize| attributes[i].get(k).copied().unwrap_or(0.0) as f64;
-        for (k, out) in varyings.iter_mut().enumerate().take(varying_count) {
+        for (k, out) in self.varyings.iter_mut().enumerate().take(varying_count) {
             *out = if affine {
                 plane([varying(0, k), varying(1, k), varying(2, k)])
             } else {
@@ -416,17 +475,10 @@ impl Triangle {
                 plane([w(0), w(1), w(2)])
             };
         }
-        Some(Triangle {
-            edges,
-            rect,
-            origin,
-            z,
-            inv_w,
-            varyings,
-            varying_count,
-            flat: flat.copied(),
-            front_facing,
-        })
+        self.varying_count = varying_count;
+        self.flat = flat.copied();
+        self.front_facing = front_facing;
+        true
     }
 
     /// Visits every block holding a covered pixel of `rect`, bottom row of blocks first,
