@@ -343,7 +343,7 @@ exports! {
     fn OSMesaDestroyContext(ctx: OSMesaContext) {
         let Some(record) = CONTEXTS.remove(ctx) else { return };
         let _surface = record.surface();
-        if record.context.set_external_buffer(None).is_ok() && record.context.is_current() {
+        if record.context.abandon_external_buffer().is_ok() && record.context.is_current() {
             Context::release_current();
         }
     }

@@ -45,6 +45,30 @@ fn null_pointers() {
     build_and_run("null_pointers");
 }
 
+/// Thread exit, process exit and destroy after the program freed its buffer (see the
+/// program): run plainly, then under valgrind's memcheck when it is installed, which
+/// must find no invalid read or write.
+#[test]
+fn exit_with_buffer_freed() {
+    build_and_run("exit_with_buffer_freed");
+    let exe = build_c_program("exit_with_buffer_freed", Linkage::Shared);
+    let Ok(output) = Command::new("valgrind")
+        .args(["--error-exitcode=99", "--quiet"])
+        .arg(&exe)
+        .env_remove("LD_LIBRARY_PATH")
+        .output()
+    else {
+        eprintln!("valgrind is not available; run without it only");
+        return;
+    };
+    assert!(
+        output.status.success(),
+        "under valgrind ({}):\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
 #[test]
 fn shared_library_has_the_soname() {
     let lib = library();

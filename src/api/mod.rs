@@ -177,6 +177,20 @@ impl Gl {
         self.external = buffer;
     }
 
+    /// The context loses its caller memory without a flush point: its thread exits with
+    /// it current, or it is destroyed. The memory may be gone already (a program may free
+    /// its buffer and then exit or destroy), so it is neither read nor written again:
+    /// drawing still queued for it is dropped, and the buffer detached. A context
+    /// without caller memory completes its queued drawing as at any flush point.
+    pub(crate) fn abandon_caller_memory(&mut self) {
+        if self.external.take().is_some() {
+            self.bins.discard();
+            self.fb.detach_front(false);
+        } else {
+            self.finish_rendering();
+        }
+    }
+
     /// A flush point: work queued for the renderer completes and, when the context
     /// renders into caller memory, the colour buffer is presented there.
     pub(crate) fn flush_rendering(&mut self) {

@@ -260,17 +260,34 @@ fn thread_token() -> u64 {
     THREAD_TOKEN.with(|t| *t)
 }
 
-/// This thread's hold on its current context. Dropping it (release, switching to another
-/// context, thread exit) is a flush point and gives the context back.
+/// This thread's hold on its current context. Giving it up ([`CurrentBinding::release`]:
+/// release, or another context made current) is a flush point; dropping it otherwise
+/// happens at thread exit, when the caller's memory is abandoned unread and unwritten
+/// (`Gl::abandon_caller_memory`: the program may have freed it already). Either way the
+/// context is given back.
 struct CurrentBinding {
     inner: Arc<ContextInner>,
+    /// Set by [`CurrentBinding::release`]: the drop is a flush point.
+    flush: bool,
+}
+
+impl CurrentBinding {
+    fn new(inner: Arc<ContextInner>) -> Self {
+        CurrentBinding { inner, flush: false }
+    }
+
+    /// Gives the context up at a flush point.
+    fn release(mut self) {
+        self.flush = true;
+    }
 }
 
 impl Drop for CurrentBinding {
     fn drop(&mut self) {
         // SAFETY: a binding exists only on the thread that owns its context.
         match unsafe { self.inner.enter() } {
-            Some(mut gl) => gl.flush_rendering(),
+            Some(mut gl) if self.flush => gl.flush_rendering(),
+            Some(mut gl) => gl.abandon_caller_memory(),
             None => {
                 // Inside the state on this thread (a `with` closure gave the context
                 // up): the entry flushes and releases it when it ends.
@@ -332,15 +349,19 @@ impl Context {
                 if owner == token && self.inner.state.release_on_exit.swap(false, Ordering::Relaxed) => {}
             Err(_) => return Err(ContextError::CurrentElsewhere),
         }
-        let previous = CURRENT.with(|c| c.borrow_mut().replace(CurrentBinding { inner: self.inner.clone() }));
-        drop(previous);
+        let previous = CURRENT.with(|c| c.borrow_mut().replace(CurrentBinding::new(self.inner.clone())));
+        if let Some(previous) = previous {
+            previous.release();
+        }
         Ok(())
     }
 
     /// Releases the calling thread's current context, if any (a flush point).
     pub fn release_current() {
         let previous = CURRENT.with(|c| c.borrow_mut().take());
-        drop(previous);
+        if let Some(previous) = previous {
+            previous.release();
+        }
     }
 
     /// The context current on the calling thread.
@@ -412,6 +433,13 @@ impl Context {
     /// rendering model), or stops doing so with `None`.
     pub fn set_external_buffer(&self, buffer: Option<ExternalBuffer>) -> Result<(), ContextError> {
         self.with(|gl| gl.set_external_buffer(buffer))
+    }
+
+    /// Lets go of the caller memory set with [`Context::set_external_buffer`] without
+    /// touching it again, dropping any drawing still queued for it (for a context being
+    /// destroyed, whose buffer the program may already have freed).
+    pub fn abandon_external_buffer(&self) -> Result<(), ContextError> {
+        self.with(|gl| gl.abandon_caller_memory())
     }
 
     /// A colour buffer as an image, top row first; `None` if the framebuffer lacks it.

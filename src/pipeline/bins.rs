@@ -195,6 +195,11 @@ impl Bins {
                 });
             }
         }
+        self.discard();
+    }
+
+    /// Empties the queue without rasterizing anything.
+    pub fn discard(&mut self) {
         self.states.clear();
         self.vertex_data.clear();
         self.flats.clear();
