@@ -946,6 +946,7 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_DRAW_BUFFER15                             0x8834
 #define GL_BLEND_EQUATION_ALPHA                      0x883D
 #define GL_MAX_VERTEX_ATTRIBS                        0x8869
+#define GL_VERTEX_ARRAY_BINDING                      0x85B5
 #define GL_VERTEX_ATTRIB_ARRAY_NORMALIZED            0x886A
 #define GL_MAX_TEXTURE_IMAGE_UNITS                   0x8872
 #define GL_FRAGMENT_SHADER                           0x8B30
@@ -1153,6 +1154,78 @@ GLAPI void GLAPIENTRY glGetIntegerv(GLenum pname, GLint *params);
 GLAPI void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat *params);
 GLAPI void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *params);
 GLAPI const GLubyte * GLAPIENTRY glGetString(GLenum name);
+
+/* Vertex arrays (2.8) and drawing from them */
+GLAPI void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glEnableClientState(GLenum array);
+GLAPI void GLAPIENTRY glDisableClientState(GLenum array);
+GLAPI void GLAPIENTRY glClientActiveTexture(GLenum texture);
+GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params);
+GLAPI void GLAPIENTRY glArrayElement(GLint i);
+GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);
+GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices);
+GLAPI void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid *indices);
+GLAPI void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
+GLAPI void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type, const GLvoid * const *indices, GLsizei primcount);
+
+/* Generic vertex attributes (2.7, 2.8, 6.1.15) */
+GLAPI void GLAPIENTRY glVertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glEnableVertexAttribArray(GLuint index);
+GLAPI void GLAPIENTRY glDisableVertexAttribArray(GLuint index);
+GLAPI void GLAPIENTRY glGetVertexAttribfv(GLuint index, GLenum pname, GLfloat *params);
+GLAPI void GLAPIENTRY glGetVertexAttribiv(GLuint index, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetVertexAttribdv(GLuint index, GLenum pname, GLdouble *params);
+GLAPI void GLAPIENTRY glGetVertexAttribPointerv(GLuint index, GLenum pname, GLvoid **pointer);
+GLAPI void GLAPIENTRY glVertexAttrib1s(GLuint index, GLshort x);
+GLAPI void GLAPIENTRY glVertexAttrib1sv(GLuint index, const GLshort *v);
+GLAPI void GLAPIENTRY glVertexAttrib1f(GLuint index, GLfloat x);
+GLAPI void GLAPIENTRY glVertexAttrib1fv(GLuint index, const GLfloat *v);
+GLAPI void GLAPIENTRY glVertexAttrib1d(GLuint index, GLdouble x);
+GLAPI void GLAPIENTRY glVertexAttrib1dv(GLuint index, const GLdouble *v);
+GLAPI void GLAPIENTRY glVertexAttrib2s(GLuint index, GLshort x, GLshort y);
+GLAPI void GLAPIENTRY glVertexAttrib2sv(GLuint index, const GLshort *v);
+GLAPI void GLAPIENTRY glVertexAttrib2f(GLuint index, GLfloat x, GLfloat y);
+GLAPI void GLAPIENTRY glVertexAttrib2fv(GLuint index, const GLfloat *v);
+GLAPI void GLAPIENTRY glVertexAttrib2d(GLuint index, GLdouble x, GLdouble y);
+GLAPI void GLAPIENTRY glVertexAttrib2dv(GLuint index, const GLdouble *v);
+GLAPI void GLAPIENTRY glVertexAttrib3s(GLuint index, GLshort x, GLshort y, GLshort z);
+GLAPI void GLAPIENTRY glVertexAttrib3sv(GLuint index, const GLshort *v);
+GLAPI void GLAPIENTRY glVertexAttrib3f(GLuint index, GLfloat x, GLfloat y, GLfloat z);
+GLAPI void GLAPIENTRY glVertexAttrib3fv(GLuint index, const GLfloat *v);
+GLAPI void GLAPIENTRY glVertexAttrib3d(GLuint index, GLdouble x, GLdouble y, GLdouble z);
+GLAPI void GLAPIENTRY glVertexAttrib3dv(GLuint index, const GLdouble *v);
+GLAPI void GLAPIENTRY glVertexAttrib4s(GLuint index, GLshort x, GLshort y, GLshort z, GLshort w);
+GLAPI void GLAPIENTRY glVertexAttrib4sv(GLuint index, const GLshort *v);
+GLAPI void GLAPIENTRY glVertexAttrib4f(GLuint index, GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+GLAPI void GLAPIENTRY glVertexAttrib4fv(GLuint index, const GLfloat *v);
+GLAPI void GLAPIENTRY glVertexAttrib4d(GLuint index, GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+GLAPI void GLAPIENTRY glVertexAttrib4dv(GLuint index, const GLdouble *v);
+GLAPI void GLAPIENTRY glVertexAttrib4bv(GLuint index, const GLbyte *v);
+GLAPI void GLAPIENTRY glVertexAttrib4iv(GLuint index, const GLint *v);
+GLAPI void GLAPIENTRY glVertexAttrib4ubv(GLuint index, const GLubyte *v);
+GLAPI void GLAPIENTRY glVertexAttrib4usv(GLuint index, const GLushort *v);
+GLAPI void GLAPIENTRY glVertexAttrib4uiv(GLuint index, const GLuint *v);
+GLAPI void GLAPIENTRY glVertexAttrib4Nbv(GLuint index, const GLbyte *v);
+GLAPI void GLAPIENTRY glVertexAttrib4Nsv(GLuint index, const GLshort *v);
+GLAPI void GLAPIENTRY glVertexAttrib4Niv(GLuint index, const GLint *v);
+GLAPI void GLAPIENTRY glVertexAttrib4Nubv(GLuint index, const GLubyte *v);
+GLAPI void GLAPIENTRY glVertexAttrib4Nusv(GLuint index, const GLushort *v);
+GLAPI void GLAPIENTRY glVertexAttrib4Nuiv(GLuint index, const GLuint *v);
+GLAPI void GLAPIENTRY glVertexAttrib4Nub(GLuint index, GLubyte x, GLubyte y, GLubyte z, GLubyte w);
+
+/* Vertex array objects (GL 3.0 2.10, ARB_vertex_array_object) */
+GLAPI void GLAPIENTRY glGenVertexArrays(GLsizei n, GLuint *arrays);
+GLAPI void GLAPIENTRY glDeleteVertexArrays(GLsizei n, const GLuint *arrays);
+GLAPI void GLAPIENTRY glBindVertexArray(GLuint array);
+GLAPI GLboolean GLAPIENTRY glIsVertexArray(GLuint array);
 
 /* Buffer objects (2.9) */
 GLAPI void GLAPIENTRY glGenBuffers(GLsizei n, GLuint *buffers);

@@ -956,6 +956,8 @@ pub const SLUMINANCE: GLenum = 0x8C46;
 pub const SLUMINANCE8: GLenum = 0x8C47;
 pub const COMPRESSED_SLUMINANCE: GLenum = 0x8C4A;
 pub const COMPRESSED_SLUMINANCE_ALPHA: GLenum = 0x8C4B;
+/// GL 3.0 / ARB_vertex_array_object.
+pub const VERTEX_ARRAY_BINDING: GLenum = 0x85B5;
 
 // ---- minigl's own enumerants (include/minigl.h) ----------------------------------------
 

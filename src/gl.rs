@@ -922,3 +922,261 @@ pixel_maps! {
     PixelMapuiv, GetPixelMapuiv, GLuint, pixel_mapuiv_raw, get_pixel_mapuiv_raw;
     PixelMapusv, GetPixelMapusv, GLushort, pixel_mapusv_raw, get_pixel_mapusv_raw;
 }
+
+// ---- Vertex arrays (GL 2.1 §2.8), generic attributes (§2.7), vertex array objects ----
+
+/// Generates the pointer commands: the pointer is stored, not read.
+macro_rules! pointer_commands {
+    ($($name:ident($($arg:ident: $ty:ty),*) = $method:ident;)*) => {$(
+        #[doc = concat!("`gl", stringify!($name), "` on the current context: the pointer is a client address, or a byte offset into the bound `GL_ARRAY_BUFFER`.")]
+        ///
+        /// # Safety
+        /// A client pointer must stay valid for every element a later draw reads from
+        /// the array while it is enabled (GL's contract); nothing reads it here.
+        pub unsafe fn $name($($arg: $ty,)* pointer: *const c_void) {
+            current(|gl| gl.$method($($arg,)* pointer as usize))
+        }
+    )*};
+}
+
+pointer_commands! {
+    VertexPointer(size: GLint, type_: GLenum, stride: GLsizei) = vertex_pointer;
+    NormalPointer(type_: GLenum, stride: GLsizei) = normal_pointer;
+    ColorPointer(size: GLint, type_: GLenum, stride: GLsizei) = color_pointer;
+    SecondaryColorPointer(size: GLint, type_: GLenum, stride: GLsizei) = secondary_color_pointer;
+    IndexPointer(type_: GLenum, stride: GLsizei) = index_pointer;
+    FogCoordPointer(type_: GLenum, stride: GLsizei) = fog_coord_pointer;
+    TexCoordPointer(size: GLint, type_: GLenum, stride: GLsizei) = tex_coord_pointer;
+    EdgeFlagPointer(stride: GLsizei) = edge_flag_pointer;
+    VertexAttribPointer(index: GLuint, size: GLint, type_: GLenum, normalized: GLboolean, stride: GLsizei) = vertex_attrib_pointer;
+    InterleavedArrays(format: GLenum, stride: GLsizei) = interleaved_arrays;
+}
+
+commands! {
+    fn EnableClientState(array: GLenum) = enable_client_state;
+    fn DisableClientState(array: GLenum) = disable_client_state;
+    fn ClientActiveTexture(texture: GLenum) = client_active_texture;
+    fn EnableVertexAttribArray(index: GLuint) = enable_vertex_attrib_array;
+    fn DisableVertexAttribArray(index: GLuint) = disable_vertex_attrib_array;
+    fn BindVertexArray(array: GLuint) = bind_vertex_array;
+    fn IsVertexArray(array: GLuint) -> GLboolean = is_vertex_array;
+}
+
+/// `glArrayElement` on the current context.
+///
+/// # Safety
+/// Every enabled client array must be valid for element `i`.
+pub unsafe fn ArrayElement(i: GLint) {
+    current(|gl| unsafe { gl.array_element(i) })
+}
+
+/// `glDrawArrays` on the current context.
+///
+/// # Safety
+/// Every enabled client array must be valid for elements `first .. first + count`.
+pub unsafe fn DrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    current(|gl| unsafe { gl.draw_arrays(mode, first, count) })
+}
+
+/// `glDrawElements` on the current context: `indices` is a client address, or a byte
+/// offset into the bound `GL_ELEMENT_ARRAY_BUFFER`.
+///
+/// # Safety
+/// Client indices must be valid for `count` indices of `type_`, and every enabled client
+/// array for the elements they name.
+pub unsafe fn DrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const c_void) {
+    current(|gl| unsafe { gl.draw_elements(mode, count, type_, indices as usize) })
+}
+
+/// `glDrawRangeElements` on the current context.
+///
+/// # Safety
+/// As [`DrawElements`].
+pub unsafe fn DrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const c_void,
+) {
+    current(|gl| unsafe { gl.draw_range_elements(mode, start, end, count, type_, indices as usize) })
+}
+
+/// `glMultiDrawArrays` on the current context.
+///
+/// # Safety
+/// `first` and `count` must be valid for `primcount` reads; the arrays as for
+/// [`DrawArrays`], for every pair.
+pub unsafe fn MultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) {
+    current(|gl| {
+        if primcount < 0 {
+            let e = GlError::invalid_value("glMultiDrawArrays", format!("primcount {primcount} is negative"));
+            return gl.errors.record(e);
+        }
+        match unsafe { (slice(first, count_of(primcount)), slice(count, count_of(primcount))) } {
+            (Some(first), Some(count)) => unsafe { gl.multi_draw_arrays(mode, first, count) },
+            _ => null_pointer(gl, "glMultiDrawArrays", "first or count"),
+        }
+    })
+}
+
+/// `glMultiDrawElements` on the current context.
+///
+/// # Safety
+/// `count` and `indices` must be valid for `primcount` reads; each index list as for
+/// [`DrawElements`].
+pub unsafe fn MultiDrawElements(
+    mode: GLenum,
+    count: *const GLsizei,
+    type_: GLenum,
+    indices: *const *const c_void,
+    primcount: GLsizei,
+) {
+    current(|gl| {
+        if primcount < 0 {
+            let e =
+                GlError::invalid_value("glMultiDrawElements", format!("primcount {primcount} is negative"));
+            return gl.errors.record(e);
+        }
+        match unsafe { (slice(count, count_of(primcount)), slice(indices, count_of(primcount))) } {
+            (Some(count), Some(indices)) => {
+                let indices: Vec<usize> = indices.iter().map(|&p| p as usize).collect();
+                unsafe { gl.multi_draw_elements(mode, count, type_, &indices) }
+            }
+            _ => null_pointer(gl, "glMultiDrawElements", "count or indices"),
+        }
+    })
+}
+
+fn count_of(n: GLsizei) -> usize {
+    n.max(0) as usize
+}
+
+/// `glGetPointerv` on the current context.
+///
+/// # Safety
+/// `params` must be valid for one write.
+pub unsafe fn GetPointerv(pname: GLenum, params: *mut *mut c_void) {
+    current(|gl| match unsafe { slice_mut(params, 1) } {
+        Some(out) => {
+            if let Some(p) = gl.get_pointerv(pname) {
+                out[0] = p as *mut c_void;
+            }
+        }
+        None => null_pointer(gl, "glGetPointerv", "params"),
+    })
+}
+
+/// `glGetVertexAttribPointerv` on the current context.
+///
+/// # Safety
+/// `pointer` must be valid for one write.
+pub unsafe fn GetVertexAttribPointerv(index: GLuint, pname: GLenum, pointer: *mut *mut c_void) {
+    current(|gl| match unsafe { slice_mut(pointer, 1) } {
+        Some(out) => {
+            if let Some(p) = gl.get_vertex_attrib_pointerv(index, pname) {
+                out[0] = p as *mut c_void;
+            }
+        }
+        None => null_pointer(gl, "glGetVertexAttribPointerv", "pointer"),
+    })
+}
+
+macro_rules! vertex_attrib_getters {
+    ($($name:ident($ty:ty) = $write:ident, $call:literal;)*) => {$(
+        #[doc = concat!("`", $call, "` on the current context.")]
+        ///
+        /// # Safety
+        /// `params` must be valid for as many values as `pname` has (4 for
+        /// `GL_CURRENT_VERTEX_ATTRIB`, else 1).
+        pub unsafe fn $name(index: GLuint, pname: GLenum, params: *mut $ty) {
+            current(|gl| {
+                let Some(value) = gl.get_vertex_attrib($call, index, pname) else { return };
+                match unsafe { slice_mut(params, value.len()) } {
+                    Some(out) => value.$write(out),
+                    None => null_pointer(gl, $call, "params"),
+                }
+            })
+        }
+    )*};
+}
+
+vertex_attrib_getters! {
+    GetVertexAttribfv(GLfloat) = write_floats, "glGetVertexAttribfv";
+    GetVertexAttribiv(GLint) = write_integers, "glGetVertexAttribiv";
+    GetVertexAttribdv(GLdouble) = write_doubles, "glGetVertexAttribdv";
+}
+
+/// # Safety
+/// `arrays` must be valid for `n` writes.
+pub unsafe fn GenVertexArrays(n: GLsizei, arrays: *mut GLuint) {
+    current(|gl| match unsafe { slice_mut(arrays, count_of(n)) } {
+        Some(out) => gl.gen_vertex_arrays(n, out),
+        None => null_pointer(gl, "glGenVertexArrays", "arrays"),
+    })
+}
+
+/// # Safety
+/// `arrays` must be valid for `n` reads.
+pub unsafe fn DeleteVertexArrays(n: GLsizei, arrays: *const GLuint) {
+    current(|gl| match unsafe { slice(arrays, count_of(n)) } {
+        Some(names) => gl.delete_vertex_arrays(n, names),
+        None => null_pointer(gl, "glDeleteVertexArrays", "arrays"),
+    })
+}
+
+#[inline]
+fn vertex_attrib<T: Component, const N: usize>(gl: &mut crate::Gl, index: GLuint, v: [T; N]) {
+    let [x, y, z, w] = pad(v.map(T::plain), [0.0, 0.0, 0.0, 1.0]);
+    gl.vertex_attrib4f(index, x, y, z, w)
+}
+
+#[inline]
+fn vertex_attrib_normalized<T: Component, const N: usize>(gl: &mut crate::Gl, index: GLuint, v: [T; N]) {
+    let [x, y, z, w] = pad(v.map(T::normalized), [0.0, 0.0, 0.0, 1.0]);
+    gl.vertex_attrib4f(index, x, y, z, w)
+}
+
+attributes! {
+    vertex_attrib("generic attribute `index` (attribute 0 is the vertex; y, z = 0 and w = 1 where not given)") {
+        fn VertexAttrib1s(index: GLuint, [x]: GLshort), VertexAttrib1sv(v);
+        fn VertexAttrib1f(index: GLuint, [x]: GLfloat), VertexAttrib1fv(v);
+        fn VertexAttrib1d(index: GLuint, [x]: GLdouble), VertexAttrib1dv(v);
+        fn VertexAttrib2s(index: GLuint, [x, y]: GLshort), VertexAttrib2sv(v);
+        fn VertexAttrib2f(index: GLuint, [x, y]: GLfloat), VertexAttrib2fv(v);
+        fn VertexAttrib2d(index: GLuint, [x, y]: GLdouble), VertexAttrib2dv(v);
+        fn VertexAttrib3s(index: GLuint, [x, y, z]: GLshort), VertexAttrib3sv(v);
+        fn VertexAttrib3f(index: GLuint, [x, y, z]: GLfloat), VertexAttrib3fv(v);
+        fn VertexAttrib3d(index: GLuint, [x, y, z]: GLdouble), VertexAttrib3dv(v);
+        fn VertexAttrib4s(index: GLuint, [x, y, z, w]: GLshort), VertexAttrib4sv(v);
+        fn VertexAttrib4f(index: GLuint, [x, y, z, w]: GLfloat), VertexAttrib4fv(v);
+        fn VertexAttrib4d(index: GLuint, [x, y, z, w]: GLdouble), VertexAttrib4dv(v);
+    }
+    vertex_attrib_normalized("generic attribute `index`, normalised as table 2.9") {
+        fn VertexAttrib4Nub(index: GLuint, [x, y, z, w]: GLubyte), VertexAttrib4Nubv(v);
+    }
+}
+
+/// The `glVertexAttrib4*v` forms without a scalar form.
+macro_rules! vertex_attrib_vectors {
+    ($($helper:ident: $($name:ident($ty:ty)),*;)*) => {$($(
+        #[doc = concat!("`gl", stringify!($name), "` on the current context.")]
+        ///
+        /// # Safety
+        /// `v` must be null or valid for four reads.
+        pub unsafe fn $name(index: GLuint, v: *const $ty) {
+            current(|gl| match unsafe { array::<$ty, 4>(v) } {
+                Some(v) => $helper(gl, index, v),
+                None => null_pointer(gl, concat!("gl", stringify!($name)), "v"),
+            })
+        }
+    )*)*};
+}
+
+vertex_attrib_vectors! {
+    vertex_attrib: VertexAttrib4bv(GLbyte), VertexAttrib4iv(GLint), VertexAttrib4ubv(GLubyte),
+        VertexAttrib4usv(GLushort), VertexAttrib4uiv(GLuint);
+    vertex_attrib_normalized: VertexAttrib4Nbv(GLbyte), VertexAttrib4Nsv(GLshort), VertexAttrib4Niv(GLint),
+        VertexAttrib4Nusv(GLushort), VertexAttrib4Nuiv(GLuint);
+}

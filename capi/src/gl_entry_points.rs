@@ -402,4 +402,76 @@ exports! {
     fn glFogi(pname: GLenum, param: GLint) => gl::Fogi;
     fn glFogfv(pname: GLenum, params: *const GLfloat) => gl::Fogfv;
     fn glFogiv(pname: GLenum, params: *const GLint) => gl::Fogiv;
+
+    // Vertex arrays (GL 2.1 §2.8) and drawing from them.
+    fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) => gl::VertexPointer;
+    fn glNormalPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) => gl::NormalPointer;
+    fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) => gl::ColorPointer;
+    fn glSecondaryColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) => gl::SecondaryColorPointer;
+    fn glIndexPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) => gl::IndexPointer;
+    fn glFogCoordPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) => gl::FogCoordPointer;
+    fn glTexCoordPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) => gl::TexCoordPointer;
+    fn glEdgeFlagPointer(stride: GLsizei, pointer: *const c_void) => gl::EdgeFlagPointer;
+    fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) => gl::InterleavedArrays;
+    fn glEnableClientState(array: GLenum) => gl::EnableClientState;
+    fn glDisableClientState(array: GLenum) => gl::DisableClientState;
+    fn glClientActiveTexture(texture: GLenum) => gl::ClientActiveTexture;
+    fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) => gl::GetPointerv;
+    fn glArrayElement(i: GLint) => gl::ArrayElement;
+    fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) => gl::DrawArrays;
+    fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const c_void) => gl::DrawElements;
+    fn glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, type_: GLenum, indices: *const c_void) => gl::DrawRangeElements;
+    fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) => gl::MultiDrawArrays;
+    fn glMultiDrawElements(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const c_void, primcount: GLsizei) => gl::MultiDrawElements;
+
+    // Generic vertex attributes (§2.7, §2.8, §6.1.15).
+    fn glVertexAttribPointer(index: GLuint, size: GLint, type_: GLenum, normalized: GLboolean, stride: GLsizei, pointer: *const c_void) => gl::VertexAttribPointer;
+    fn glEnableVertexAttribArray(index: GLuint) => gl::EnableVertexAttribArray;
+    fn glDisableVertexAttribArray(index: GLuint) => gl::DisableVertexAttribArray;
+    fn glGetVertexAttribfv(index: GLuint, pname: GLenum, params: *mut GLfloat) => gl::GetVertexAttribfv;
+    fn glGetVertexAttribiv(index: GLuint, pname: GLenum, params: *mut GLint) => gl::GetVertexAttribiv;
+    fn glGetVertexAttribdv(index: GLuint, pname: GLenum, params: *mut GLdouble) => gl::GetVertexAttribdv;
+    fn glGetVertexAttribPointerv(index: GLuint, pname: GLenum, pointer: *mut *mut c_void) => gl::GetVertexAttribPointerv;
+    fn glVertexAttrib1s(index: GLuint, x: GLshort) => gl::VertexAttrib1s;
+    fn glVertexAttrib1sv(index: GLuint, v: *const GLshort) => gl::VertexAttrib1sv;
+    fn glVertexAttrib1f(index: GLuint, x: GLfloat) => gl::VertexAttrib1f;
+    fn glVertexAttrib1fv(index: GLuint, v: *const GLfloat) => gl::VertexAttrib1fv;
+    fn glVertexAttrib1d(index: GLuint, x: GLdouble) => gl::VertexAttrib1d;
+    fn glVertexAttrib1dv(index: GLuint, v: *const GLdouble) => gl::VertexAttrib1dv;
+    fn glVertexAttrib2s(index: GLuint, x: GLshort, y: GLshort) => gl::VertexAttrib2s;
+    fn glVertexAttrib2sv(index: GLuint, v: *const GLshort) => gl::VertexAttrib2sv;
+    fn glVertexAttrib2f(index: GLuint, x: GLfloat, y: GLfloat) => gl::VertexAttrib2f;
+    fn glVertexAttrib2fv(index: GLuint, v: *const GLfloat) => gl::VertexAttrib2fv;
+    fn glVertexAttrib2d(index: GLuint, x: GLdouble, y: GLdouble) => gl::VertexAttrib2d;
+    fn glVertexAttrib2dv(index: GLuint, v: *const GLdouble) => gl::VertexAttrib2dv;
+    fn glVertexAttrib3s(index: GLuint, x: GLshort, y: GLshort, z: GLshort) => gl::VertexAttrib3s;
+    fn glVertexAttrib3sv(index: GLuint, v: *const GLshort) => gl::VertexAttrib3sv;
+    fn glVertexAttrib3f(index: GLuint, x: GLfloat, y: GLfloat, z: GLfloat) => gl::VertexAttrib3f;
+    fn glVertexAttrib3fv(index: GLuint, v: *const GLfloat) => gl::VertexAttrib3fv;
+    fn glVertexAttrib3d(index: GLuint, x: GLdouble, y: GLdouble, z: GLdouble) => gl::VertexAttrib3d;
+    fn glVertexAttrib3dv(index: GLuint, v: *const GLdouble) => gl::VertexAttrib3dv;
+    fn glVertexAttrib4s(index: GLuint, x: GLshort, y: GLshort, z: GLshort, w: GLshort) => gl::VertexAttrib4s;
+    fn glVertexAttrib4sv(index: GLuint, v: *const GLshort) => gl::VertexAttrib4sv;
+    fn glVertexAttrib4f(index: GLuint, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) => gl::VertexAttrib4f;
+    fn glVertexAttrib4fv(index: GLuint, v: *const GLfloat) => gl::VertexAttrib4fv;
+    fn glVertexAttrib4d(index: GLuint, x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) => gl::VertexAttrib4d;
+    fn glVertexAttrib4dv(index: GLuint, v: *const GLdouble) => gl::VertexAttrib4dv;
+    fn glVertexAttrib4bv(index: GLuint, v: *const GLbyte) => gl::VertexAttrib4bv;
+    fn glVertexAttrib4iv(index: GLuint, v: *const GLint) => gl::VertexAttrib4iv;
+    fn glVertexAttrib4ubv(index: GLuint, v: *const GLubyte) => gl::VertexAttrib4ubv;
+    fn glVertexAttrib4usv(index: GLuint, v: *const GLushort) => gl::VertexAttrib4usv;
+    fn glVertexAttrib4uiv(index: GLuint, v: *const GLuint) => gl::VertexAttrib4uiv;
+    fn glVertexAttrib4Nbv(index: GLuint, v: *const GLbyte) => gl::VertexAttrib4Nbv;
+    fn glVertexAttrib4Nsv(index: GLuint, v: *const GLshort) => gl::VertexAttrib4Nsv;
+    fn glVertexAttrib4Niv(index: GLuint, v: *const GLint) => gl::VertexAttrib4Niv;
+    fn glVertexAttrib4Nubv(index: GLuint, v: *const GLubyte) => gl::VertexAttrib4Nubv;
+    fn glVertexAttrib4Nusv(index: GLuint, v: *const GLushort) => gl::VertexAttrib4Nusv;
+    fn glVertexAttrib4Nuiv(index: GLuint, v: *const GLuint) => gl::VertexAttrib4Nuiv;
+    fn glVertexAttrib4Nub(index: GLuint, x: GLubyte, y: GLubyte, z: GLubyte, w: GLubyte) => gl::VertexAttrib4Nub;
+
+    // Vertex array objects (GL 3.0 §2.10, ARB_vertex_array_object).
+    fn glGenVertexArrays(n: GLsizei, arrays: *mut GLuint) => gl::GenVertexArrays;
+    fn glDeleteVertexArrays(n: GLsizei, arrays: *const GLuint) => gl::DeleteVertexArrays;
+    fn glBindVertexArray(array: GLuint) => gl::BindVertexArray;
+    fn glIsVertexArray(array: GLuint) -> GLboolean => gl::IsVertexArray;
 }

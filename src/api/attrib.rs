@@ -129,7 +129,7 @@ impl Gl {
             pixel_store: (mask & gl::CLIENT_PIXEL_STORE_BIT != 0)
                 .then(|| (s.pixel_store, b.pixel_pack.clone(), b.pixel_unpack.clone())),
             vertex_array: (mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0)
-                .then(|| (b.array.clone(), b.element_array.clone())),
+                .then(|| (b.array.clone(), self.saved_vertex_arrays())),
         };
         self.state.client_attrib_stack.push(saved);
     }
@@ -148,9 +148,9 @@ impl Gl {
             s.buffers.pixel_pack = pack;
             s.buffers.pixel_unpack = unpack;
         }
-        if let Some((array, element_array)) = saved.vertex_array {
+        if let Some((array, arrays)) = saved.vertex_array {
             s.buffers.array = array;
-            s.buffers.element_array = element_array;
+            self.restore_vertex_arrays(arrays);
         }
     }
 }

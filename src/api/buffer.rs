@@ -12,6 +12,7 @@ use crate::error::{GlError, GlResult};
 use crate::objects::buffer::{Buffer, BufferAccess, BufferStore, BufferUsage};
 use crate::objects::lock;
 use crate::state::BufferBinding;
+use crate::state::arrays::ArraySource;
 use crate::types::*;
 use std::ffi::c_void;
 use std::sync::Arc;
@@ -128,7 +129,8 @@ impl Gl {
         let b = &mut self.state.buffers;
         match target {
             BufferTarget::Array => &mut b.array,
-            BufferTarget::ElementArray => &mut b.element_array,
+            // Vertex array object state (GL 3.0 §2.10): the bound object's.
+            BufferTarget::ElementArray => &mut self.state.arrays.element_array,
             BufferTarget::PixelPack => &mut b.pixel_pack,
             BufferTarget::PixelUnpack => &mut b.pixel_unpack,
         }
@@ -178,6 +180,13 @@ impl Gl {
                     let binding = self.binding_mut(target);
                     if binding.as_ref().is_some_and(|b| Arc::ptr_eq(b, &buffer)) {
                         *binding = None;
+                    }
+                }
+                // The bound vertex array object's arrays that read it lose it too
+                // (GL 2.1 §2.9; GL 3.0 §2.10: only the bound object's attachments).
+                for array in self.state.arrays.all_mut() {
+                    if array.buffer().is_some_and(|b| Arc::ptr_eq(b, &buffer)) {
+                        array.source = ArraySource::Deleted;
                     }
                 }
             }

@@ -101,12 +101,19 @@ impl Gl {
 
     /// Draws the vertices of the batch `glBegin` … `glEnd` collected.
     pub(crate) fn draw_immediate(&mut self, mode: PrimitiveMode) {
+        self.draw_batch(mode, false)
+    }
+
+    /// Draws the immediate-mode batch, or (`arrays`) the batch an array draw fetched
+    /// (`array_draw.rs`).
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, arrays: bool) {
         let state = self.draw_state(mode);
         if !state.has_effect() {
             return;
         }
         let raster = state.raster_state();
-        let (vertices, scratch) = (&self.immediate_vertices, &mut self.draw_scratch);
+        let vertices = if arrays { &self.array_vertices } else { &self.immediate_vertices };
+        let scratch = &mut self.draw_scratch;
         match self.raster_backend {
             RasterBackend::Immediate => draw::run(
                 &state,

@@ -55,6 +55,9 @@ impl Gl {
         if self.reject_in_begin_end("glIsEnabled") {
             return Default::default();
         }
+        if let Some(on) = self.client_capability(cap) {
+            return on as GLboolean;
+        }
         let r = decode("glIsEnabled", cap).map(|c| match c {
             AnyCap::Global(c) => self.state.enables.get(c),
             AnyCap::Unit(c) => self.state.enables.get_unit(self.state.active_texture, c),

@@ -201,7 +201,7 @@ impl Gl {
                 StateValue::enumerant(hint_enum(s.hints.fragment_shader_derivative))
             }
             gl::ARRAY_BUFFER_BINDING => binding_name(&s.buffers.array),
-            gl::ELEMENT_ARRAY_BUFFER_BINDING => binding_name(&s.buffers.element_array),
+            gl::ELEMENT_ARRAY_BUFFER_BINDING => binding_name(&s.arrays.element_array),
             gl::PIXEL_PACK_BUFFER_BINDING => binding_name(&s.buffers.pixel_pack),
             gl::PIXEL_UNPACK_BUFFER_BINDING => binding_name(&s.buffers.pixel_unpack),
             gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => StateValue::integer(8),
@@ -263,6 +263,7 @@ impl Gl {
             gl::ACTIVE_TEXTURE => StateValue::enumerant(gl::TEXTURE0 + s.active_texture as GLenum),
             // State areas that answer their own queries (one hook per area).
             p if let Some(v) = self.query_fragment_ops(p) => v,
+            p if let Some(v) = self.query_arrays(p) => v,
             p if let Some(v) = self.query_fog(p) => v,
             p if let Some(v) = self.query_polygon_raster(p) => v,
             p if let Some(v) = self.query_line_point(p) => v,

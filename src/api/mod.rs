@@ -8,6 +8,8 @@
 //! changes nothing else.
 
 mod accum;
+mod array_draw;
+mod arrays;
 mod attrib;
 mod buffer;
 mod draw;
@@ -60,6 +62,10 @@ pub struct Gl {
     /// `glMaterial` changed the material since the batch's last vertex.
     pub(crate) material_changed: bool,
     pub(crate) draw_scratch: crate::pipeline::draw::Scratch,
+    /// The vertices an array draw fetched, and the indices it decoded; kept for their
+    /// capacity (`array_draw.rs`).
+    pub(crate) array_vertices: crate::pipeline::vertex::VertexBatch,
+    pub(crate) array_scratch: array_draw::Scratch,
     pub(crate) raster_backend: RasterBackend,
     /// Work the binned back end has queued until the next flush point.
     pub(crate) bins: Bins,
@@ -87,6 +93,8 @@ impl Gl {
             immediate_materials: Vec::new(),
             material_changed: false,
             draw_scratch: Default::default(),
+            array_vertices: Default::default(),
+            array_scratch: Default::default(),
             raster_backend,
             bins: Bins::with_threads(render_threads),
             pixel_scratch: Default::default(),

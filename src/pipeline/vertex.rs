@@ -131,6 +131,23 @@ impl<T: SameBits> Attribute<T> {
         Ok(())
     }
 
+    /// Gives every vertex its own value, from `values` (vertex arrays fill a batch in
+    /// bulk, GL 2.1 §2.8). Fails, changing nothing, when memory runs out.
+    pub fn set_per_vertex(
+        &mut self,
+        values: impl ExactSizeIterator<Item = T>,
+    ) -> Result<(), TryReserveError> {
+        let mut per_vertex = std::mem::take(&mut self.per_vertex);
+        per_vertex.clear();
+        let reserved = per_vertex.try_reserve(values.len());
+        if reserved.is_ok() {
+            per_vertex.extend(values);
+            self.varies = true;
+        }
+        self.per_vertex = per_vertex;
+        reserved
+    }
+
     /// The value of vertex `i`.
     #[inline]
     pub fn get(&self, i: usize) -> T {

@@ -48,8 +48,10 @@ pub struct SavedClientAttrib {
     pub mask: GLbitfield,
     /// Pixel store modes with the pixel pack/unpack buffer bindings (table 6.16).
     pub pixel_store: Option<(PixelStoreState, BufferBinding, BufferBinding)>,
-    /// Array and element array buffer bindings (the vertex array group, table 6.9).
-    pub vertex_array: Option<(BufferBinding, BufferBinding)>,
+    /// The vertex array group (tables 6.6–6.9): the array buffer binding; the bound
+    /// vertex array object's name and arrays (element array binding included) and the
+    /// client active texture unit.
+    pub vertex_array: Option<(BufferBinding, super::arrays::SavedArrays)>,
 }
 
 /// The enables each server attribute group carries besides `GL_ENABLE_BIT`, which

@@ -7,6 +7,7 @@
 //! the spec puts them there. Nothing here validates: the `api` layer checks every argument
 //! before it writes a field.
 
+pub mod arrays;
 pub mod attrib;
 pub mod current;
 pub mod enable;
@@ -300,12 +301,12 @@ pub struct PixelStoreState {
 /// A buffer object binding point (GL 2.1 §2.9): `None` is name 0.
 pub type BufferBinding = Option<Arc<Buffer>>;
 
-/// The buffer bindings of GL 2.1 (§2.9, §4.3.5): array and element array are client
-/// state (`GL_CLIENT_VERTEX_ARRAY_BIT`), pixel pack/unpack are client pixel store state.
+/// The buffer bindings of GL 2.1 (§2.9, §4.3.5): the array buffer is client state
+/// (`GL_CLIENT_VERTEX_ARRAY_BIT`), pixel pack/unpack are client pixel store state. The
+/// element array binding is vertex array object state (`VertexArrays::element_array`).
 #[derive(Debug, Clone, Default)]
 pub struct BufferBindings {
     pub array: BufferBinding,
-    pub element_array: BufferBinding,
     pub pixel_pack: BufferBinding,
     pub pixel_unpack: BufferBinding,
 }
@@ -338,6 +339,13 @@ pub struct GlState {
     pub pixel_maps: pixel_transfer::PixelMaps,
     pub pixel_store: PixelStoreState,
     pub buffers: BufferBindings,
+    /// The bound vertex array object's arrays (GL 2.1 §2.8, GL 3.0 §2.10).
+    pub arrays: arrays::VertexArrays,
+    /// The vertex array object names and the unbound objects' arrays.
+    pub vertex_array_objects: arrays::VertexArrayObjects,
+    /// `glClientActiveTexture`'s unit (GL 2.1 §2.7), client state: which texture
+    /// coordinate array `glTexCoordPointer` and the client-state enables address.
+    pub client_active_texture: usize,
     /// `glActiveTexture`'s unit, an index below `MAX_TEXTURE_UNITS`.
     pub active_texture: usize,
     pub attrib_stack: Vec<attrib::SavedAttrib>,
@@ -380,6 +388,9 @@ impl GlState {
             pixel_maps: Default::default(),
             pixel_store: PixelStoreState::default(),
             buffers: BufferBindings::default(),
+            arrays: Default::default(),
+            vertex_array_objects: Default::default(),
+            client_active_texture: 0,
             active_texture: 0,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),

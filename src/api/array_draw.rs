@@ -1,0 +1,591 @@
+//! Drawing from vertex arrays (GL 2.1 §2.8): `glArrayElement`, `glDrawArrays`,
+//! `glMultiDrawArrays`, `glDrawElements`, `glDrawRangeElements`, `glMultiDrawElements`,
+//! with arrays and indices in client memory or in buffer objects (§2.9.1–2.9.2).
+//!
+//! A draw decodes its vertex indices first, into [`Scratch::indices`] (`first ..
+//! first + count` for `glDrawArrays`, the element values for `glDrawElements`), each
+//! sub-draw of a multi-draw being a run of that list; then it checks every array it
+//! will read against the largest index (below), and only then fetches and draws. Each
+//! enabled array is resolved once per draw into a [`Fetch`], a function monomorphised
+//! for its (component type, size, normalisation), and read in bulk into the context's
+//! reused `VertexBatch`, one attribute at a time (one buffer lock at a time); arrays not
+//! enabled keep the current value as one uniform value. The batch then takes the path
+//! of immediate mode's `glEnd`. Current values are left as they were after a draw (GL
+//! 2.1 §2.8 makes them indeterminate; Mesa leaves them); `glArrayElement` sets them as
+//! the equivalent `glColor`, `glNormal`, … commands would.
+//!
+//! Errors, checked before anything is drawn (a draw that errors draws nothing):
+//! - an array or the index list in a **mapped** buffer is `GL_INVALID_OPERATION`
+//!   (§2.9.1);
+//! - an index whose element would lie **past the end of its array's buffer**, or an
+//!   index list past the end of the element buffer, is `GL_INVALID_OPERATION`: minigl
+//!   chooses to reject such a draw whole rather than skip vertices (GL leaves the result
+//!   undefined; it never reads out of bounds);
+//! - an enabled array in client memory with a **null pointer**, or one whose buffer was
+//!   deleted under it, is `GL_INVALID_OPERATION` (DESIGN.md, principle 8).
+//!
+//! Client memory is read in exactly one place, [`client_bytes`]: GL's contract is that
+//! an enabled client array's pointer is valid for every element a draw reads, and the
+//! `unsafe` draw commands pass that contract on to their callers.
+
+use super::Gl;
+use super::immediate::{signed_to_float, unsigned_to_float};
+use crate::enums as gl;
+use crate::error::{GlError, GlResult};
+use crate::objects::lock;
+use crate::pipeline::assembly::PrimitiveMode;
+use crate::pipeline::vertex::Attribute;
+use crate::state::arrays::{ArrayPointer, ArraySource, ComponentType, MAX_VERTEX_ATTRIBS};
+use crate::state::enable::MAX_TEXTURE_UNITS;
+use crate::types::*;
+use glam::Vec4;
+
+/// Index lists reused from draw to draw.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    /// The vertex indices of the draw, all sub-draws one after the other.
+    indices: Vec<u32>,
+    /// Each sub-draw's range in `indices`.
+    runs: Vec<std::ops::Range<usize>>,
+}
+
+/// Reads one element from the start of a byte slice as four floats, the missing
+/// components (0, 0, 0, 1).
+type Fetch = fn(&[u8]) -> [f32; 4];
+
+/// A component type as stored in memory (native byte order, any alignment).
+trait Scalar: Copy {
+    const BYTES: usize;
+    fn read(bytes: &[u8]) -> Self;
+    fn plain(self) -> f32;
+    /// GL 2.1 table 2.9.
+    fn normalized(self) -> f32;
+}
+
+macro_rules! scalars {
+    ($($ty:ty: |$c:ident| $normalized:expr;)*) => {$(
+        impl Scalar for $ty {
+            const BYTES: usize = std::mem::size_of::<$ty>();
+            #[inline]
+            fn read(bytes: &[u8]) -> Self {
+                let mut raw = [0u8; std::mem::size_of::<$ty>()];
+                raw.copy_from_slice(&bytes[..Self::BYTES]);
+                <$ty>::from_ne_bytes(raw)
+            }
+            #[inline]
+            fn plain(self) -> f32 {
+                self as f32
+            }
+            #[inline]
+            fn normalized(self) -> f32 {
+                let $c = self;
+                $normalized
+            }
+        }
+    )*};
+}
+
+scalars! {
+    i8: |c| signed_to_float(c.into(), 8);
+    u8: |c| unsigned_to_float(c.into(), u8::MAX.into());
+    i16: |c| signed_to_float(c.into(), 16);
+    u16: |c| unsigned_to_float(c.into(), u16::MAX.into());
+    i32: |c| signed_to_float(c, 32);
+    u32: |c| unsigned_to_float(c, u32::MAX);
+    f32: |c| c;
+    f64: |c| c as f32;
+}
+
+fn read<T: Scalar, const N: usize, const NORMALIZED: bool>(bytes: &[u8]) -> [f32; 4] {
+    let mut out = [0.0, 0.0, 0.0, 1.0];
+    for (k, o) in out.iter_mut().enumerate().take(N) {
+        let c = T::read(&bytes[k * T::BYTES..]);
+        *o = if NORMALIZED { c.normalized() } else { c.plain() };
+    }
+    out
+}
+
+fn fetch_of<T: Scalar>(size: u8, normalized: bool) -> Fetch {
+    match (size, normalized) {
+        (1, false) => read::<T, 1, false>,
+        (2, false) => read::<T, 2, false>,
+        (3, false) => read::<T, 3, false>,
+        (4, false) => read::<T, 4, false>,
+        (1, true) => read::<T, 1, true>,
+        (2, true) => read::<T, 2, true>,
+        (3, true) => read::<T, 3, true>,
+        _ => read::<T, 4, true>,
+    }
+}
+
+/// The fetcher of an array's format, chosen once per draw.
+fn fetcher(array: &ArrayPointer) -> Fetch {
+    let (size, n) = (array.size, array.normalized);
+    match array.ty {
+        ComponentType::Byte => fetch_of::<i8>(size, n),
+        ComponentType::UnsignedByte => fetch_of::<u8>(size, n),
+        ComponentType::Short => fetch_of::<i16>(size, n),
+        ComponentType::UnsignedShort => fetch_of::<u16>(size, n),
+        ComponentType::Int => fetch_of::<i32>(size, n),
+        ComponentType::UnsignedInt => fetch_of::<u32>(size, n),
+        ComponentType::Float => fetch_of::<f32>(size, n),
+        ComponentType::Double => fetch_of::<f64>(size, n),
+    }
+}
+
+/// Client memory as bytes: the one place minigl reads through a pointer an
+/// application gave for later use.
+///
+/// # Safety
+/// `address` must be valid for `len` bytes of reads (GL's contract for the pointer of
+/// an enabled client array or of client indices, for the elements a draw reads).
+unsafe fn client_bytes<'a>(address: usize, len: usize) -> &'a [u8] {
+    // SAFETY: the caller's contract; `u8` has no alignment.
+    unsafe { std::slice::from_raw_parts(address as *const u8, len) }
+}
+
+/// Runs `f` on the bytes of `array` from its first element through element `max`
+/// (checked as the top of this file says). With a buffer, its lock is held meanwhile.
+///
+/// # Safety
+/// A client array's pointer must be valid for elements `0..=max`.
+unsafe fn with_array_bytes<R>(
+    call: &'static str,
+    array: &ArrayPointer,
+    max: u32,
+    f: impl FnOnce(&[u8]) -> R,
+) -> GlResult<R> {
+    let len = max as usize * array.step() + array.element_bytes();
+    match &array.source {
+        ArraySource::Client => {
+            if array.pointer == 0 {
+                return Err(GlError::invalid_operation(call, "an enabled array has a null pointer"));
+            }
+            // SAFETY: the caller's contract.
+            Ok(f(unsafe { client_bytes(array.pointer, len) }))
+        }
+        ArraySource::Buffer(buffer) => {
+            let store = lock(&buffer.store);
+            if store.mapped {
+                return Err(GlError::invalid_operation(
+                    call,
+                    format!("array buffer {} is mapped", buffer.name),
+                ));
+            }
+            match array.pointer.checked_add(len) {
+                Some(end) if end <= store.data.len() => Ok(f(&store.data[array.pointer..end])),
+                _ => Err(GlError::invalid_operation(
+                    call,
+                    format!(
+                        "vertex {max} lies past the end of array buffer {} ({} bytes)",
+                        buffer.name,
+                        store.data.len()
+                    ),
+                )),
+            }
+        }
+        ArraySource::Deleted => {
+            Err(GlError::invalid_operation(call, "an enabled array's buffer was deleted"))
+        }
+    }
+}
+
+/// Fills `attribute` with one value per index from `array`.
+///
+/// # Safety
+/// As [`with_array_bytes`], for the largest of `indices`.
+unsafe fn fill<T: crate::pipeline::vertex::SameBits>(
+    call: &'static str,
+    attribute: &mut Attribute<T>,
+    array: &ArrayPointer,
+    indices: &[u32],
+    max: u32,
+    convert: impl Fn([f32; 4]) -> T,
+) -> GlResult {
+    let (fetch, step) = (fetcher(array), array.step());
+    // SAFETY: the caller's contract.
+    unsafe {
+        with_array_bytes(call, array, max, |bytes| {
+            attribute.set_per_vertex(indices.iter().map(|&i| convert(fetch(&bytes[i as usize * step..]))))
+        })
+    }?
+    .map_err(|_| GlError::out_of_memory(call, "the vertex batch cannot grow"))
+}
+
+/// Decodes `count` indices of `ty` from `bytes` onto `out`.
+fn decode_indices(ty: GLenum, bytes: &[u8], out: &mut Vec<u32>) {
+    match ty {
+        gl::UNSIGNED_BYTE => out.extend(bytes.iter().map(|&b| b as u32)),
+        gl::UNSIGNED_SHORT => out.extend(bytes.chunks_exact(2).map(|c| u16::read(c) as u32)),
+        _ => out.extend(bytes.chunks_exact(4).map(u32::read)),
+    }
+}
+
+fn index_bytes(call: &'static str, ty: GLenum) -> GlResult<usize> {
+    match ty {
+        gl::UNSIGNED_BYTE => Ok(1),
+        gl::UNSIGNED_SHORT => Ok(2),
+        gl::UNSIGNED_INT => Ok(4),
+        other => Err(GlError::invalid_enum(call, "type", other)),
+    }
+}
+
+fn decode_mode(call: &'static str, mode: GLenum) -> GlResult<PrimitiveMode> {
+    PrimitiveMode::try_from(mode).map_err(|m| GlError::invalid_enum(call, "mode", m))
+}
+
+fn checked_count(call: &'static str, count: GLsizei) -> GlResult<usize> {
+    if count < 0 {
+        return Err(GlError::invalid_value(call, format!("count {count} is negative")));
+    }
+    Ok(count as usize)
+}
+
+impl Gl {
+    /// The array fixed function takes positions from: generic attribute 0 when its array
+    /// is enabled, else the vertex array (GL 2.1 §2.8), else none (nothing is drawn).
+    fn position_array(&self) -> Option<&ArrayPointer> {
+        let a = &self.state.arrays;
+        [&a.generic[0], &a.vertex].into_iter().find(|p| p.enabled)
+    }
+
+    /// Appends `count` indices of `ty` at `indices` (an offset into the element array
+    /// buffer, or client memory) to the scratch list as one run.
+    ///
+    /// # Safety
+    /// Without an element buffer, `indices` must be valid for `count` indices.
+    unsafe fn push_elements(
+        &mut self,
+        call: &'static str,
+        count: usize,
+        ty: GLenum,
+        indices: usize,
+    ) -> GlResult {
+        let size = index_bytes(call, ty)?;
+        let len = count
+            .checked_mul(size)
+            .ok_or_else(|| GlError::invalid_value(call, format!("count {count} is too large")))?;
+        let out = &mut self.array_scratch.indices;
+        let start = out.len();
+        out.try_reserve(count).map_err(|_| GlError::out_of_memory(call, "no room for the indices"))?;
+        match &self.state.arrays.element_array {
+            Some(buffer) => {
+                let store = lock(&buffer.store);
+                if store.mapped {
+                    return Err(GlError::invalid_operation(
+                        call,
+                        format!("element buffer {} is mapped", buffer.name),
+                    ));
+                }
+                match indices.checked_add(len) {
+                    Some(end) if end <= store.data.len() => {
+                        decode_indices(ty, &store.data[indices..end], out)
+                    }
+                    _ => {
+                        return Err(GlError::invalid_operation(
+                            call,
+                            format!("the indices lie past the end of element buffer {}", buffer.name),
+                        ));
+                    }
+                }
+            }
+            None if count == 0 => {}
+            None if indices == 0 => return Err(GlError::invalid_value(call, "indices is a null pointer")),
+            // SAFETY: the caller's contract.
+            None => decode_indices(ty, unsafe { client_bytes(indices, len) }, out),
+        }
+        self.array_scratch.runs.push(start..start + count);
+        Ok(())
+    }
+
+    fn clear_runs(&mut self) {
+        self.array_scratch.indices.clear();
+        self.array_scratch.runs.clear();
+    }
+
+    /// Draws the runs of the scratch index list in `mode`: checks every array the draw
+    /// reads against the largest index, then fetches and draws run by run.
+    ///
+    /// # Safety
+    /// Every enabled client array read must be valid for the largest index.
+    unsafe fn draw_runs(&mut self, call: &'static str, mode: PrimitiveMode) -> GlResult {
+        let Some(max) = self.array_scratch.indices.iter().copied().max() else { return Ok(()) };
+        let Some(position) = self.position_array() else { return Ok(()) };
+        let a = &self.state.arrays;
+        let read = [position, &a.color, &a.secondary_color, &a.normal, &a.fog_coord, &a.edge_flag];
+        let textures = a.texcoords.iter();
+        for array in read
+            .into_iter()
+            .skip(1)
+            .filter(|p| p.enabled)
+            .chain([position])
+            .chain(textures.filter(|p| p.enabled))
+        {
+            // SAFETY: the caller's contract.
+            unsafe { with_array_bytes(call, array, max, |_| ()) }?;
+        }
+        // The batch's uniform values are the current ones; its material is the current
+        // one, not the last glBegin's (draw_state reads `immediate_materials`).
+        self.immediate_materials.clear();
+        for r in 0..self.array_scratch.runs.len() {
+            let run = self.array_scratch.runs[r].clone();
+            // SAFETY: the caller's contract.
+            unsafe { self.fetch_run(call, run, max) }?;
+            self.draw_batch(mode, true);
+        }
+        Ok(())
+    }
+
+    /// Fills the array batch with the vertices of `indices[run]`.
+    ///
+    /// # Safety
+    /// As [`draw_runs`](Self::draw_runs).
+    unsafe fn fetch_run(&mut self, call: &'static str, run: std::ops::Range<usize>, max: u32) -> GlResult {
+        let a = &self.state.arrays;
+        let b = &mut self.array_vertices;
+        let indices = &self.array_scratch.indices[run];
+        b.start(&self.state.current);
+        let position =
+            [&a.generic[0], &a.vertex].into_iter().find(|p| p.enabled).expect("checked by draw_runs");
+        let oom = |_| GlError::out_of_memory(call, "the vertex batch cannot grow");
+        b.positions.try_reserve(indices.len()).map_err(oom)?;
+        let (fetch, step) = (fetcher(position), position.step());
+        // SAFETY (this block): the caller's contract.
+        unsafe {
+            with_array_bytes(call, position, max, |bytes| {
+                let positions = indices.iter().map(|&i| Vec4::from_array(fetch(&bytes[i as usize * step..])));
+                b.positions.extend(positions)
+            })?;
+            if a.color.enabled {
+                fill(call, &mut b.color, &a.color, indices, max, |c| c)?;
+            }
+            if a.secondary_color.enabled {
+                fill(call, &mut b.secondary_color, &a.secondary_color, indices, max, |c| c)?;
+            }
+            if a.normal.enabled {
+                fill(call, &mut b.normal, &a.normal, indices, max, |[x, y, z, _]| [x, y, z])?;
+            }
+            if a.fog_coord.enabled {
+                fill(call, &mut b.fog_coord, &a.fog_coord, indices, max, |[f, ..]| f)?;
+            }
+            if a.edge_flag.enabled {
+                fill(call, &mut b.edge_flag, &a.edge_flag, indices, max, |[e, ..]| e != 0.0)?;
+            }
+            for (unit, array) in a.texcoords.iter().enumerate().filter(|(_, p)| p.enabled) {
+                fill(call, &mut b.texcoords[unit], array, indices, max, |t| t)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// `glDrawArrays` (GL 2.1 §2.8): vertices `first .. first + count` in `mode`.
+    ///
+    /// # Safety
+    /// Every enabled array in client memory must be valid for those elements.
+    pub unsafe fn draw_arrays(&mut self, mode: GLenum, first: GLint, count: GLsizei) {
+        const CALL: &str = "glDrawArrays";
+        // SAFETY: the caller's contract.
+        unsafe { self.multi_draw_arrays_named(CALL, mode, &[first], &[count]) }
+    }
+
+    /// `glMultiDrawArrays` (GL 1.4): `glDrawArrays` for each (first, count) pair.
+    ///
+    /// # Safety
+    /// As [`draw_arrays`](Self::draw_arrays), for every pair.
+    pub unsafe fn multi_draw_arrays(&mut self, mode: GLenum, first: &[GLint], count: &[GLsizei]) {
+        // SAFETY: the caller's contract.
+        unsafe { self.multi_draw_arrays_named("glMultiDrawArrays", mode, first, count) }
+    }
+
+    unsafe fn multi_draw_arrays_named(
+        &mut self,
+        call: &'static str,
+        mode: GLenum,
+        first: &[GLint],
+        count: &[GLsizei],
+    ) {
+        if self.reject_in_begin_end(call) {
+            return;
+        }
+        self.clear_runs();
+        let r = (|| {
+            let mode = decode_mode(call, mode)?;
+            for (&first, &count) in first.iter().zip(count) {
+                let count = checked_count(call, count)?;
+                if first < 0 {
+                    return Err(GlError::invalid_value(call, format!("first {first} is negative")));
+                }
+                let start = self.array_scratch.indices.len();
+                let (first, n) = (first as u32, count as u32);
+                let end = first
+                    .checked_add(n)
+                    .ok_or_else(|| GlError::invalid_value(call, "first + count overflows"))?;
+                let out = &mut self.array_scratch.indices;
+                out.try_reserve(count)
+                    .map_err(|_| GlError::out_of_memory(call, "no room for the indices"))?;
+                out.extend(first..end);
+                self.array_scratch.runs.push(start..start + count);
+            }
+            // SAFETY: the caller's contract.
+            unsafe { self.draw_runs(call, mode) }
+        })();
+        self.record(r)
+    }
+
+    /// `glDrawElements` (GL 2.1 §2.8): `count` indices of `ty` (`GL_UNSIGNED_BYTE`,
+    /// `_SHORT`, `_INT`) at `indices`, an offset into the bound element array buffer or
+    /// a client address.
+    ///
+    /// # Safety
+    /// Client indices must be valid for `count` indices, and every enabled client array
+    /// for the elements they name.
+    pub unsafe fn draw_elements(&mut self, mode: GLenum, count: GLsizei, ty: GLenum, indices: usize) {
+        // SAFETY: the caller's contract.
+        unsafe { self.multi_draw_elements_named("glDrawElements", mode, &[count], ty, &[indices]) }
+    }
+
+    /// `glDrawRangeElements` (GL 2.1 §2.8): `glDrawElements` whose indices the caller
+    /// promises lie in `[start, end]` (`end < start` is `GL_INVALID_VALUE`). Indices
+    /// outside are drawn all the same, under the same bounds checks.
+    ///
+    /// # Safety
+    /// As [`draw_elements`](Self::draw_elements).
+    pub unsafe fn draw_range_elements(
+        &mut self,
+        mode: GLenum,
+        start: GLuint,
+        end: GLuint,
+        count: GLsizei,
+        ty: GLenum,
+        indices: usize,
+    ) {
+        const CALL: &str = "glDrawRangeElements";
+        if !self.in_begin_end() && end < start {
+            let e = GlError::invalid_value(CALL, format!("end {end} is below start {start}"));
+            return self.errors.record(e);
+        }
+        // SAFETY: the caller's contract.
+        unsafe { self.multi_draw_elements_named(CALL, mode, &[count], ty, &[indices]) }
+    }
+
+    /// `glMultiDrawElements` (GL 1.4): `glDrawElements` for each (count, indices) pair.
+    ///
+    /// # Safety
+    /// As [`draw_elements`](Self::draw_elements), for every pair.
+    pub unsafe fn multi_draw_elements(
+        &mut self,
+        mode: GLenum,
+        count: &[GLsizei],
+        ty: GLenum,
+        indices: &[usize],
+    ) {
+        // SAFETY: the caller's contract.
+        unsafe { self.multi_draw_elements_named("glMultiDrawElements", mode, count, ty, indices) }
+    }
+
+    unsafe fn multi_draw_elements_named(
+        &mut self,
+        call: &'static str,
+        mode: GLenum,
+        count: &[GLsizei],
+        ty: GLenum,
+        indices: &[usize],
+    ) {
+        if self.reject_in_begin_end(call) {
+            return;
+        }
+        self.clear_runs();
+        let r = (|| {
+            let mode = decode_mode(call, mode)?;
+            for &c in count {
+                checked_count(call, c)?;
+            }
+            index_bytes(call, ty)?;
+            for (&c, &at) in count.iter().zip(indices) {
+                // SAFETY: the caller's contract.
+                unsafe { self.push_elements(call, c as usize, ty, at) }?;
+            }
+            // SAFETY: the caller's contract.
+            unsafe { self.draw_runs(call, mode) }
+        })();
+        self.record(r)
+    }
+
+    /// `glArrayElement` (GL 2.1 §2.8): element `i` of every enabled array, as the
+    /// equivalent `glEdgeFlag`, `glTexCoord`, `glColor`, …, `glVertexAttrib` commands,
+    /// the vertex (generic attribute 0, else the vertex array) last. Outside
+    /// `glBegin`/`glEnd` the attributes become current and the vertex has no effect,
+    /// as in Mesa. A bad array (see the top of this file) changes nothing.
+    ///
+    /// # Safety
+    /// Every enabled array in client memory must be valid for element `i`.
+    pub unsafe fn array_element(&mut self, i: GLint) {
+        const CALL: &str = "glArrayElement";
+        if i < 0 {
+            return self.errors.record(GlError::invalid_value(CALL, format!("i = {i} is negative")));
+        }
+        let i = i as u32;
+        let a = &self.state.arrays;
+        // SAFETY: the caller's contract.
+        let get = |p: &ArrayPointer| -> GlResult<Option<[f32; 4]>> {
+            if !p.enabled {
+                return Ok(None);
+            }
+            let fetch = fetcher(p);
+            unsafe { with_array_bytes(CALL, p, i, |bytes| Some(fetch(&bytes[i as usize * p.step()..]))) }
+        };
+        let r = (|| {
+            let edge = get(&a.edge_flag)?;
+            let mut texcoords = [None; MAX_TEXTURE_UNITS];
+            for (t, p) in texcoords.iter_mut().zip(&a.texcoords) {
+                *t = get(p)?;
+            }
+            let (color, secondary) = (get(&a.color)?, get(&a.secondary_color)?);
+            let (fog, index, normal) = (get(&a.fog_coord)?, get(&a.index)?, get(&a.normal)?);
+            let mut generic = [None; MAX_VERTEX_ATTRIBS];
+            for (g, p) in generic.iter_mut().zip(&a.generic).skip(1) {
+                *g = get(p)?;
+            }
+            let vertex = match get(&a.generic[0])? {
+                Some(v) => Some(v),
+                None => get(&a.vertex)?,
+            };
+            Ok((edge, texcoords, color, secondary, fog, index, normal, generic, vertex))
+        })();
+        let (edge, texcoords, color, secondary, fog, index, normal, generic, vertex) = match r {
+            Ok(values) => values,
+            Err(e) => return self.errors.record(e),
+        };
+        if let Some([e, ..]) = edge {
+            self.edge_flag((e != 0.0) as GLboolean);
+        }
+        for (unit, t) in texcoords.iter().enumerate() {
+            if let Some([s, t, r, q]) = *t {
+                self.multi_tex_coord4f(gl::TEXTURE0 + unit as GLenum, s, t, r, q);
+            }
+        }
+        if let Some([r, g, b, alpha]) = color {
+            self.color4f(r, g, b, alpha);
+        }
+        if let Some([r, g, b, _]) = secondary {
+            self.secondary_color3f(r, g, b);
+        }
+        if let Some([f, ..]) = fog {
+            self.fog_coordf(f);
+        }
+        if let Some([c, ..]) = index {
+            self.indexf(c);
+        }
+        if let Some([x, y, z, _]) = normal {
+            self.normal3f(x, y, z);
+        }
+        for (attrib, v) in generic.iter().enumerate().skip(1) {
+            if let Some([x, y, z, w]) = *v {
+                self.vertex_attrib4f(attrib as GLuint, x, y, z, w);
+            }
+        }
+        if let Some([x, y, z, w]) = vertex {
+            self.vertex4f(x, y, z, w);
+        }
+    }
+}
