@@ -446,7 +446,14 @@ fn vertex_array_objects_capture_arrays_and_the_element_buffer() {
         assert_eq!(ints(gl, gl::VERTEX_ARRAY_BINDING), names[0] as i32);
         assert_eq!(vertex_state(gl), (4, gl::FLOAT as i32, 0, Some(0), 0), "a new object's initial state");
         let ebo = buffer_with(gl, gl::ELEMENT_ARRAY_BUFFER, &[0, 1, 2, 3]);
+        // ARB_vertex_array_object: no client arrays in an object other than 0.
         gl.vertex_pointer(2, gl::FLOAT, 0, QUAD.as_ptr() as usize);
+        assert_eq!(gl.get_error(), gl::INVALID_OPERATION);
+        assert_eq!(vertex_state(gl).3, Some(0));
+        let vbo = buffer_with(gl, gl::ARRAY_BUFFER, &f32_bytes(&QUAD));
+        gl.vertex_pointer(2, gl::FLOAT, 0, 0);
+        gl.bind_buffer(gl::ARRAY_BUFFER, 0);
+        assert_eq!(ints(gl, gl::VERTEX_ARRAY_BUFFER_BINDING), vbo as i32);
         gl.enable_client_state(gl::VERTEX_ARRAY);
         gl.bind_vertex_array(names[1]);
         assert_eq!(ints(gl, gl::ELEMENT_ARRAY_BUFFER_BINDING), 0);
@@ -466,7 +473,7 @@ fn vertex_array_objects_capture_arrays_and_the_element_buffer() {
         gl.vertex_pointer(4, gl::DOUBLE, 64, 0x20);
         gl.pop_client_attrib();
         assert_eq!(ints(gl, gl::VERTEX_ARRAY_BINDING), names[0] as i32);
-        assert_eq!(vertex_state(gl).3, Some(QUAD.as_ptr() as usize));
+        assert_eq!(vertex_state(gl).4, vbo as i32);
         // Only the bound object's state was restored: the default object keeps the change.
         gl.bind_vertex_array(0);
         assert_eq!(vertex_state(gl).3, Some(0x20));

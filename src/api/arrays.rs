@@ -161,6 +161,19 @@ fn interleaved(format: GLenum) -> Option<Interleaved> {
 }
 
 impl Gl {
+    /// ARB_vertex_array_object (and Mesa, in compatibility contexts too): with an
+    /// object other than 0 bound, arrays live in buffers; a non-null client pointer with
+    /// no `GL_ARRAY_BUFFER` bound is `GL_INVALID_OPERATION`.
+    fn check_vao_pointer(&self, call: &'static str, pointer: usize) -> GlResult {
+        if self.state.vertex_array_objects.bound != 0 && self.state.buffers.array.is_none() && pointer != 0 {
+            return Err(GlError::invalid_operation(
+                call,
+                "a vertex array object is bound: arrays must come from a buffer object",
+            ));
+        }
+        Ok(())
+    }
+
     /// The array a pointer command sets, pointing at `pointer` with the buffer now bound
     /// to `GL_ARRAY_BUFFER` (§2.9.1), or client memory with 0 bound.
     fn point_array(
@@ -204,6 +217,7 @@ impl Gl {
                 .filter(|t| format.types.contains(t))
                 .ok_or_else(|| GlError::invalid_enum(format.call, "type", ty))?;
             let stride = checked_stride(format.call, stride)?;
+            self.check_vao_pointer(format.call, pointer)?;
             self.point_array(kind, size as u8, ty, format.normalized, stride, pointer);
             Ok(())
         })();
@@ -249,6 +263,7 @@ impl Gl {
             return;
         }
         let r = checked_stride(CALL, stride)
+            .and_then(|stride| self.check_vao_pointer(CALL, pointer).map(|_| stride))
             .map(|stride| self.point_array(ArrayKind::EdgeFlag, 1, UnsignedByte, false, stride, pointer));
         self.record(r)
     }
@@ -275,6 +290,7 @@ impl Gl {
             }
             let ty = ComponentType::try_from(ty).map_err(|t| GlError::invalid_enum(CALL, "type", t))?;
             let stride = checked_stride(CALL, stride)?;
+            self.check_vao_pointer(CALL, pointer)?;
             self.point_array(ArrayKind::Generic(index), size as u8, ty, normalized != 0, stride, pointer);
             Ok(())
         })();
@@ -341,6 +357,7 @@ impl Gl {
         let r = (|| {
             let stride = checked_stride(CALL, stride)?;
             let layout = interleaved(format).ok_or_else(|| GlError::invalid_enum(CALL, "format", format))?;
+            self.check_vao_pointer(CALL, pointer)?;
             const F: usize = std::mem::size_of::<f32>();
             let stride = if stride == 0 { (layout.floats * F) as i32 } else { stride };
             let at = |floats: usize| pointer.wrapping_add(floats * F);
