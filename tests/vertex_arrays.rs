@@ -511,3 +511,106 @@ fn client_attrib_stack_restores_arrays_without_a_vertex_array_object() {
         assert_eq!(gl.get_pointerv(gl::COLOR_ARRAY_POINTER), Some(0x99));
     })
 }
+
+/// The whole framebuffer as RGBA bytes.
+fn image(gl: &mut Gl, size: i32) -> Vec<u8> {
+    let mut p = vec![0u8; (size * size * 4) as usize];
+    gl.read_pixels(0, 0, size, size, gl::RGBA, gl::UNSIGNED_BYTE, &mut p);
+    p
+}
+
+/// The post-transform cache of indexed draws changes no pixel: `glDrawElements` over a
+/// mesh whose vertices repeat draws what `glDrawArrays` draws over the same vertices
+/// written out one by one, in every mode, lit or not, clipped or not, flat or smooth.
+#[test]
+fn indexed_draws_through_the_vertex_cache_match_the_expanded_arrays() {
+    let ctx = Context::builder(32, 32).build().unwrap();
+    ctx.with(|gl| {
+        // A 6×6 grid of vertices over [-1.3, 1.3]² (partly outside the view: clipped),
+        // wavy in z, each with its own colour and normal.
+        let mut positions = Vec::new();
+        let mut colors = Vec::new();
+        let mut normals = Vec::new();
+        for j in 0..6 {
+            for i in 0..6 {
+                let (x, y) = (-1.3 + 0.52 * i as f32, -1.3 + 0.52 * j as f32);
+                positions.extend([x, y, -2.5 + 0.3 * (x * 3.0).sin()]);
+                colors.extend([(i * 40) as u8, (j * 40) as u8, ((i + j) * 20) as u8, 255]);
+                normals.extend([0.3 * x, 0.2 * y, 1.0]);
+            }
+        }
+        let mut indices: Vec<u32> = Vec::new();
+        for j in 0..5 {
+            for i in 0..5 {
+                let a = j * 6 + i;
+                indices.extend([a, a + 1, a + 7, a, a + 7, a + 6]);
+            }
+        }
+        gl.matrix_mode(gl::PROJECTION);
+        gl.frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
+        gl.matrix_mode(gl::MODELVIEW);
+        let light = [0.5f32, 1.0, 2.0, 0.0];
+        gl.lightfv(gl::LIGHT0, gl::POSITION, &light);
+        gl.enable(gl::LIGHT0);
+        gl.enable(gl::COLOR_MATERIAL);
+        gl.enable(gl::DEPTH_TEST);
+        gl.enable_client_state(gl::VERTEX_ARRAY);
+        gl.enable_client_state(gl::COLOR_ARRAY);
+        gl.enable_client_state(gl::NORMAL_ARRAY);
+        let modes = [
+            gl::TRIANGLES,
+            gl::TRIANGLE_STRIP,
+            gl::TRIANGLE_FAN,
+            gl::QUADS,
+            gl::LINES,
+            gl::LINE_LOOP,
+            gl::POINTS,
+            gl::POLYGON,
+        ];
+        for lit in [false, true] {
+            for flat in [false, true] {
+                for mode in modes {
+                    if lit {
+                        gl.enable(gl::LIGHTING);
+                    } else {
+                        gl.disable(gl::LIGHTING);
+                    }
+                    gl.shade_model(if flat { gl::FLAT } else { gl::SMOOTH });
+                    let draw = |gl: &mut Gl, expanded: bool| {
+                        gl.clear_color(0.1, 0.1, 0.1, 1.0);
+                        gl.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+                        let expand = |v: &[f32], n: usize| -> Vec<f32> {
+                            indices.iter().flat_map(|&i| v[i as usize * n..][..n].to_vec()).collect()
+                        };
+                        let ex_pos = expand(&positions, 3);
+                        let ex_norm = expand(&normals, 3);
+                        let ex_col: Vec<u8> =
+                            indices.iter().flat_map(|&i| colors[i as usize * 4..][..4].to_vec()).collect();
+                        if expanded {
+                            gl.vertex_pointer(3, gl::FLOAT, 0, ex_pos.as_ptr() as usize);
+                            gl.normal_pointer(gl::FLOAT, 0, ex_norm.as_ptr() as usize);
+                            gl.color_pointer(4, gl::UNSIGNED_BYTE, 0, ex_col.as_ptr() as usize);
+                            unsafe { gl.draw_arrays(mode, 0, indices.len() as i32) };
+                        } else {
+                            gl.vertex_pointer(3, gl::FLOAT, 0, positions.as_ptr() as usize);
+                            gl.normal_pointer(gl::FLOAT, 0, normals.as_ptr() as usize);
+                            gl.color_pointer(4, gl::UNSIGNED_BYTE, 0, colors.as_ptr() as usize);
+                            let n = indices.len() as i32;
+                            unsafe { gl.draw_elements(mode, n, gl::UNSIGNED_INT, indices.as_ptr() as usize) };
+                        }
+                        assert_eq!(gl.get_error(), gl::NO_ERROR);
+                        image(gl, 32)
+                    };
+                    let expanded = draw(gl, true);
+                    let cached = draw(gl, false);
+                    assert!(
+                        expanded.chunks(4).any(|p| p != [25, 25, 25, 255]),
+                        "mode {mode:#x} drew nothing"
+                    );
+                    assert!(expanded == cached, "mode {mode:#x}, lit {lit}, flat {flat}");
+                }
+            }
+        }
+    })
+    .unwrap();
+}

@@ -10,7 +10,9 @@
 //! for its (component type, size, normalisation), and read in bulk into the context's
 //! reused `VertexBatch`, one attribute at a time (one buffer lock at a time); arrays not
 //! enabled keep the current value as one uniform value. The batch then takes the path
-//! of immediate mode's `glEnd`. Current values are left as they were after a draw (GL
+//! of immediate mode's `glEnd`. An indexed run whose indices repeat goes through a
+//! post-transform cache ([`Scratch::cache`]): the batch holds each distinct vertex once,
+//! and primitives are assembled through the run's element list. Current values are left as they were after a draw (GL
 //! 2.1 §2.8 makes them indeterminate; Mesa leaves them); `glArrayElement` sets them as
 //! the equivalent `glColor`, `glNormal`, … commands would.
 //!
@@ -29,6 +31,7 @@
 //! `unsafe` draw commands pass that contract on to their callers.
 
 use super::Gl;
+use super::draw::Batch;
 use super::immediate::{signed_to_float, unsigned_to_float};
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
@@ -47,6 +50,49 @@ pub struct Scratch {
     indices: Vec<u32>,
     /// Each sub-draw's range in `indices`.
     runs: Vec<std::ops::Range<usize>>,
+    /// The indices came from an index list (`glDrawElements` and kin), so they may
+    /// repeat: worth the post-transform cache.
+    indexed: bool,
+    /// The post-transform cache of one run ([`Scratch::cache`]): per index value in the
+    /// run's range, its vertex in the batch (`u32::MAX`: none yet); the distinct
+    /// indices in first-use order, which the batch is fetched from; and the run as
+    /// positions in that batch.
+    slots: Vec<u32>,
+    unique: Vec<u32>,
+    elements: Vec<u32>,
+}
+
+impl Scratch {
+    /// The element list of the last cached run, indices into the array batch.
+    pub(crate) fn elements(&self) -> &[u32] {
+        &self.elements
+    }
+
+    /// Builds the post-transform cache of `indices[run]`: each distinct index is
+    /// fetched and shaded once. False, building nothing, when no index repeats or the
+    /// indices spread over a range too wide for the table (then the run is fetched
+    /// index by index).
+    fn cache(&mut self, run: std::ops::Range<usize>) -> bool {
+        let list = &self.indices[run];
+        let (Some(&min), Some(&max)) = (list.iter().min(), list.iter().max()) else { return false };
+        let range = (max - min) as usize + 1;
+        if range > 4 * list.len() + 256 {
+            return false;
+        }
+        self.slots.clear();
+        self.slots.resize(range, u32::MAX);
+        self.unique.clear();
+        self.elements.clear();
+        for &i in list {
+            let slot = &mut self.slots[(i - min) as usize];
+            if *slot == u32::MAX {
+                *slot = self.unique.len() as u32;
+                self.unique.push(i);
+            }
+            self.elements.push(*slot);
+        }
+        self.unique.len() < list.len()
+    }
 }
 
 /// Reads one element from the start of a byte slice as four floats, the missing
@@ -312,15 +358,10 @@ impl Gl {
         let Some(max) = self.array_scratch.indices.iter().copied().max() else { return Ok(()) };
         let Some(position) = self.position_array() else { return Ok(()) };
         let a = &self.state.arrays;
-        let read = [position, &a.color, &a.secondary_color, &a.normal, &a.fog_coord, &a.edge_flag];
-        let textures = a.texcoords.iter();
-        for array in read
-            .into_iter()
-            .skip(1)
-            .filter(|p| p.enabled)
-            .chain([position])
-            .chain(textures.filter(|p| p.enabled))
-        {
+        // The arrays fixed function reads: the position, and the enabled attributes.
+        let attributes = [&a.color, &a.secondary_color, &a.normal, &a.fog_coord, &a.edge_flag];
+        let enabled = attributes.into_iter().chain(&a.texcoords).filter(|p| p.enabled);
+        for array in std::iter::once(position).chain(enabled) {
             // SAFETY: the caller's contract.
             unsafe { with_array_bytes(call, array, max, |_| ()) }?;
         }
@@ -329,21 +370,30 @@ impl Gl {
         self.immediate_materials.clear();
         for r in 0..self.array_scratch.runs.len() {
             let run = self.array_scratch.runs[r].clone();
+            let cached = self.array_scratch.indexed && self.array_scratch.cache(run.clone());
             // SAFETY: the caller's contract.
-            unsafe { self.fetch_run(call, run, max) }?;
-            self.draw_batch(mode, true);
+            unsafe { self.fetch_run(call, run, cached, max) }?;
+            self.draw_batch(mode, if cached { Batch::ArrayElements } else { Batch::Arrays });
         }
         Ok(())
     }
 
-    /// Fills the array batch with the vertices of `indices[run]`.
+    /// Fills the array batch with the vertices of `indices[run]`, or with the cached
+    /// run's distinct vertices.
     ///
     /// # Safety
     /// As [`draw_runs`](Self::draw_runs).
-    unsafe fn fetch_run(&mut self, call: &'static str, run: std::ops::Range<usize>, max: u32) -> GlResult {
+    unsafe fn fetch_run(
+        &mut self,
+        call: &'static str,
+        run: std::ops::Range<usize>,
+        cached: bool,
+        max: u32,
+    ) -> GlResult {
         let a = &self.state.arrays;
         let b = &mut self.array_vertices;
-        let indices = &self.array_scratch.indices[run];
+        let scratch = &self.array_scratch;
+        let indices = if cached { &scratch.unique[..] } else { &scratch.indices[run] };
         b.start(&self.state.current);
         let position =
             [&a.generic[0], &a.vertex].into_iter().find(|p| p.enabled).expect("checked by draw_runs");
@@ -408,6 +458,7 @@ impl Gl {
             return;
         }
         self.clear_runs();
+        self.array_scratch.indexed = false;
         let r = (|| {
             let mode = decode_mode(call, mode)?;
             for (&first, &count) in first.iter().zip(count) {
@@ -495,6 +546,7 @@ impl Gl {
             return;
         }
         self.clear_runs();
+        self.array_scratch.indexed = true;
         let r = (|| {
             let mode = decode_mode(call, mode)?;
             for &c in count {

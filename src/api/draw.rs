@@ -18,6 +18,18 @@ use crate::transform;
 use glam::Vec4;
 use std::sync::Arc;
 
+/// Which vertex batch a draw draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Batch {
+    /// `glBegin` … `glEnd`'s.
+    Immediate,
+    /// An array draw's, vertex by vertex.
+    Arrays,
+    /// An indexed array draw's distinct vertices, assembled through its element list
+    /// (`array_draw::Scratch::elements`).
+    ArrayElements,
+}
+
 impl Gl {
     fn draw_state(&self, mode: PrimitiveMode) -> DrawState {
         let s = &self.state;
@@ -101,29 +113,38 @@ impl Gl {
 
     /// Draws the vertices of the batch `glBegin` … `glEnd` collected.
     pub(crate) fn draw_immediate(&mut self, mode: PrimitiveMode) {
-        self.draw_batch(mode, false)
+        self.draw_batch(mode, Batch::Immediate)
     }
 
-    /// Draws the immediate-mode batch, or (`arrays`) the batch an array draw fetched
+    /// Draws the immediate-mode batch, or the batch an array draw fetched
     /// (`array_draw.rs`).
-    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, arrays: bool) {
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, batch: Batch) {
         let state = self.draw_state(mode);
         if !state.has_effect() {
             return;
         }
         let raster = state.raster_state();
-        let vertices = if arrays { &self.array_vertices } else { &self.immediate_vertices };
+        let (vertices, elements) = match batch {
+            Batch::Immediate => (&self.immediate_vertices, None),
+            Batch::Arrays => (&self.array_vertices, None),
+            Batch::ArrayElements => (&self.array_vertices, Some(self.array_scratch.elements())),
+        };
         let scratch = &mut self.draw_scratch;
         match self.raster_backend {
-            RasterBackend::Immediate => draw::run(
+            RasterBackend::Immediate => draw::run_elements(
                 &state,
                 vertices,
+                elements,
                 scratch,
                 &mut Immediate { target: self.fb.target(), state: &raster },
             ),
-            RasterBackend::Binned => {
-                draw::run(&state, vertices, scratch, &mut self.bins.record(&mut self.fb, &raster))
-            }
+            RasterBackend::Binned => draw::run_elements(
+                &state,
+                vertices,
+                elements,
+                scratch,
+                &mut self.bins.record(&mut self.fb, &raster),
+            ),
         }
     }
 }

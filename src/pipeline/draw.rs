@@ -71,6 +71,8 @@ pub struct Scratch {
     /// A back-facing polygon's pieces with their back colours (two-sided lighting).
     back_pieces: setup::Pieces,
     indices: Vec<u32>,
+    /// A polygon's vertices through the element list of [`run_elements`].
+    remapped: Vec<u32>,
 }
 
 /// The triangles a polygon is drawn as: a fan around its first vertex, except that a
@@ -116,10 +118,24 @@ fn use_back_colors(pieces: &setup::Pieces, back: &mut setup::Pieces, flat: Optio
 /// viewport straight from the packed shaded vertices (clipping would hand it back
 /// unchanged); only one that crosses a plane is widened to [`ClipVertex`]es and clipped.
 pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink: &mut impl PrimitiveSink) {
+    run_elements(draw, vertices, None, scratch, sink)
+}
+
+/// [`run`], with primitives assembled from `elements` (indices into `vertices`) when
+/// given: a post-transform vertex cache for indexed draws (GL 2.1 §2.8
+/// `glDrawElements`), each vertex of the batch shaded once however often the list names
+/// it.
+pub fn run_elements(
+    draw: &DrawState,
+    vertices: &VertexBatch,
+    elements: Option<&[u32]>,
+    scratch: &mut Scratch,
+    sink: &mut impl PrimitiveSink,
+) {
     if !draw.has_effect() {
         return;
     }
-    let Scratch { shaded, outcodes, polygon, spare, pieces, back_pieces, indices } = scratch;
+    let Scratch { shaded, outcodes, polygon, spare, pieces, back_pieces, indices, remapped } = scratch;
     vertex::run(&draw.vertex, vertices, shaded);
     let shaded = &*shaded;
     let count = draw.varying_count;
@@ -136,7 +152,7 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
     // The line stipple counter: reset here (glBegin) and before each independent line,
     // running on through strips and loops (GL 2.1 §3.4.2).
     let mut stipple = raster::line::StippleCounter::default();
-    assembly::assemble(draw.mode, shaded.len(), indices, |primitive| match primitive {
+    let mut emit = |primitive: Primitive<'_>| match primitive {
         Primitive::Point(i) => {
             if outcodes[i as usize] == 0 {
                 sink.point(&window(i, edge(i)), true);
@@ -201,5 +217,17 @@ pub fn run(draw: &DrawState, vertices: &VertexBatch, scratch: &mut Scratch, sink
             };
             setup::polygon(setup, pieces, face, flat.as_ref(), sink);
         }
-    });
+    };
+    match elements {
+        None => assembly::assemble(draw.mode, shaded.len(), indices, &mut emit),
+        Some(e) => assembly::assemble(draw.mode, e.len(), indices, |primitive| match primitive {
+            Primitive::Point(i) => emit(Primitive::Point(e[i as usize])),
+            Primitive::Line([a, b]) => emit(Primitive::Line([e[a as usize], e[b as usize]])),
+            Primitive::Polygon { vertices, provoking, edge_flags } => {
+                remapped.clear();
+                remapped.extend(vertices.iter().map(|&i| e[i as usize]));
+                emit(Primitive::Polygon { vertices: remapped, provoking: e[provoking as usize], edge_flags })
+            }
+        }),
+    }
 }
