@@ -46,6 +46,11 @@ fn null_pointers() {
 }
 
 #[test]
+fn vertex_arrays() {
+    build_and_run("vertex_arrays");
+}
+
+#[test]
 fn shared_library_has_the_soname() {
     let lib = library();
     let Ok(output) = Command::new("readelf").arg("-d").arg(&lib.shared).output() else {
