@@ -100,7 +100,7 @@ fn every_enable_round_trips_and_unknown_caps_are_invalid_enum() {
             assert_eq!(gl.is_enabled(cap), gl::FALSE, "cap 0x{cap:X}");
         }
         assert_eq!(gl.get_error(), gl::NO_ERROR);
-        for bad in [gl::TRIANGLES + 0x1234, gl::HISTOGRAM, gl::COLOR_TABLE, gl::VERTEX_ARRAY] {
+        for bad in [gl::TRIANGLES + 0x1234, gl::HISTOGRAM, gl::COLOR_TABLE] {
             let before = gl.framebuffer_config();
             gl.enable(bad);
             assert_eq!(gl.get_error(), gl::INVALID_ENUM, "cap 0x{bad:X}");
@@ -108,6 +108,12 @@ fn every_enable_round_trips_and_unknown_caps_are_invalid_enum() {
             assert_eq!(gl.get_error(), gl::INVALID_ENUM);
             assert_eq!(gl.framebuffer_config(), before);
         }
+        // Client-state arrays are glEnableClientState's (GL 2.1 §2.8), not glEnable's;
+        // glIsEnabled reports them (§6.1.1).
+        gl.enable(gl::VERTEX_ARRAY);
+        assert_eq!(gl.get_error(), gl::INVALID_ENUM);
+        assert_eq!(gl.is_enabled(gl::VERTEX_ARRAY), gl::FALSE);
+        assert_eq!(gl.get_error(), gl::NO_ERROR);
     })
 }
 
