@@ -24,7 +24,10 @@
 //!   chooses to reject such a draw whole rather than skip vertices (GL leaves the result
 //!   undefined; it never reads out of bounds);
 //! - an enabled array in client memory with a **null pointer**, or one whose buffer was
-//!   deleted under it, is `GL_INVALID_OPERATION` (DESIGN.md, principle 8).
+//!   deleted under it, is `GL_INVALID_OPERATION` (DESIGN.md, principle 8): the
+//!   fault is state set earlier. Null client *indices* (an argument of this call, with
+//!   no element buffer bound) are `GL_INVALID_VALUE`, as every null pointer argument
+//!   where GL needs memory is (`gl.rs`).
 //!
 //! Client memory is read in exactly one place, [`client_bytes`]: GL's contract is that
 //! an enabled client array's pointer is valid for every element a draw reads, and the
