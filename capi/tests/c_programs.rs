@@ -70,6 +70,11 @@ fn exit_with_buffer_freed() {
 }
 
 #[test]
+fn vertex_arrays() {
+    build_and_run("vertex_arrays");
+}
+
+#[test]
 fn shared_library_has_the_soname() {
     let lib = library();
     let Ok(output) = Command::new("readelf").arg("-d").arg(&lib.shared).output() else {
