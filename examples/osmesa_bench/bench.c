@@ -5,7 +5,8 @@
  * to Mesa's libOSMesa.
  *
  *     bench WORKLOAD WIDTH HEIGHT SECONDS OUTFILE
- *         WORKLOAD is fill, blend, clear, lit or small. Renders one warm-up frame, then
+ *         WORKLOAD is fill, blend, clear, lit, small, lit_elements or small_arrays.
+ *         Renders one warm-up frame, then
  *         frames until SECONDS have passed, each ending in glFinish; prints
  *             rate 123.4 Mpix/s frames 57 seconds 1.003 rss_kb 34000
  *             renderer <GL_RENDERER>
@@ -15,8 +16,10 @@
  *         memsets a 64 MiB buffer repeatedly and prints `rate 12.3 GB/s ...`: the
  *         machine's single-thread write bandwidth, the bound for a clear.
  *
- * Only GL 1.x immediate mode is used (minigl has no vertex arrays yet). Geometry is
- * generated before the clock starts, so the timed loop is GL calls only. The images do
+ * lit and small feed their triangles through glBegin/glEnd; lit_elements draws lit's
+ * torus as an indexed mesh from buffer objects (glDrawElements), small_arrays draws
+ * small's triangles from client vertex arrays (glDrawArrays). Geometry is generated
+ * before the clock starts, so the timed loop is GL calls only. The images do
  * not depend on the frame count, so both libraries' last frames can be compared.
  */
 
@@ -82,6 +85,12 @@ static void die(const char *message)
 static GLfloat *lit_positions, *lit_normals;
 static GLfloat *small_positions;
 static GLubyte *small_colors;
+/* lit_elements: the torus grid's vertices (normal, then position) and its triangles. */
+static GLfloat *mesh_vertices;
+static GLuint *mesh_indices;
+static GLuint mesh_buffers[2];
+/* small_arrays: small's triangles with their colour repeated per vertex. */
+static GLubyte *small_vertex_colors;
 
 /* fill and blend: identity matrices, so quad i lies at NDC depth 0.8 - 0.2 i. */
 static void setup_fill(int blend)
@@ -249,6 +258,85 @@ static void draw_small(void)
     glFinish();
 }
 
+/* lit_elements: lit's torus, its (ring, side) grid of vertices shared by the quads
+ * around them, uploaded once to an array buffer (normal and position interleaved)
+ * and an element buffer (three indices per triangle, in lit's order). */
+static void setup_lit_elements(int width, int height)
+{
+    const double major = 1.0, minor = 0.4;
+    int ring, side, corner, t = 0;
+    setup_lit(width, height);
+    mesh_vertices = malloc(sizeof(GLfloat) * 6 * TORUS_RINGS * TORUS_SIDES);
+    mesh_indices = malloc(sizeof(GLuint) * 3 * LIT_TRIANGLES);
+    if (!mesh_vertices || !mesh_indices)
+        die("out of memory");
+    for (ring = 0; ring < TORUS_RINGS; ring++) {
+        for (side = 0; side < TORUS_SIDES; side++) {
+            double u = 2.0 * PI * ring / TORUS_RINGS, w = 2.0 * PI * side / TORUS_SIDES;
+            double nx = cos(u) * cos(w), ny = sin(u) * cos(w), nz = sin(w);
+            GLfloat *v = mesh_vertices + 6 * (ring * TORUS_SIDES + side);
+            v[0] = (GLfloat)nx;
+            v[1] = (GLfloat)ny;
+            v[2] = (GLfloat)nz;
+            v[3] = (GLfloat)(major * cos(u) + minor * nx);
+            v[4] = (GLfloat)(major * sin(u) + minor * ny);
+            v[5] = (GLfloat)(minor * nz);
+        }
+    }
+    for (ring = 0; ring < TORUS_RINGS; ring++) {
+        for (side = 0; side < TORUS_SIDES; side++) {
+            static const int offsets[6][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
+            for (corner = 0; corner < 6; corner++, t++) {
+                int r = (ring + offsets[corner][0]) % TORUS_RINGS;
+                int s = (side + offsets[corner][1]) % TORUS_SIDES;
+                mesh_indices[t] = (GLuint)(r * TORUS_SIDES + s);
+            }
+        }
+    }
+    glGenBuffers(2, mesh_buffers);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(sizeof(GLfloat) * 6 * TORUS_RINGS * TORUS_SIDES),
+                 mesh_vertices, GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(GLuint) * 3 * LIT_TRIANGLES), mesh_indices,
+                 GL_STATIC_DRAW);
+    glNormalPointer(GL_FLOAT, 6 * sizeof(GLfloat), (const void *)0);
+    glVertexPointer(3, GL_FLOAT, 6 * sizeof(GLfloat), (const void *)(3 * sizeof(GLfloat)));
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_VERTEX_ARRAY);
+}
+
+static void draw_lit_elements(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawElements(GL_TRIANGLES, 3 * LIT_TRIANGLES, GL_UNSIGNED_INT, (const void *)0);
+    glFinish();
+}
+
+/* small_arrays: small's positions and colours (per vertex) as client arrays. */
+static void setup_small_arrays(int width, int height)
+{
+    int t, k;
+    setup_small(width, height);
+    small_vertex_colors = malloc(9 * SMALL_TRIANGLES);
+    if (!small_vertex_colors)
+        die("out of memory");
+    for (t = 0; t < SMALL_TRIANGLES; t++)
+        for (k = 0; k < 3; k++)
+            memcpy(small_vertex_colors + 9 * t + 3 * k, small_colors + 3 * t, 3);
+    glVertexPointer(2, GL_FLOAT, 0, small_positions);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, small_vertex_colors);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+}
+
+static void draw_small_arrays(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, 3 * SMALL_TRIANGLES);
+    glFinish();
+}
+
 /* ---- modes --------------------------------------------------------------------------- */
 
 static int run_memset(double seconds)
@@ -283,7 +371,8 @@ static void write_image(const char *path, const void *pixels, size_t bytes)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: bench fill|blend|clear|lit|small WIDTH HEIGHT SECONDS OUTFILE\n"
+    fprintf(stderr, "usage: bench fill|blend|clear|lit|small|lit_elements|small_arrays WIDTH HEIGHT SECONDS "
+                    "OUTFILE\n"
                     "       bench memset SECONDS\n");
     return 2;
 }
@@ -342,6 +431,16 @@ int main(int argc, char **argv)
         draw = draw_small;
         work_per_frame = SMALL_TRIANGLES;
         unit = "Mtri/s";
+    } else if (strcmp(workload, "lit_elements") == 0) {
+        setup_lit_elements(width, height);
+        draw = draw_lit_elements;
+        work_per_frame = LIT_TRIANGLES;
+        unit = "Mtri/s";
+    } else if (strcmp(workload, "small_arrays") == 0) {
+        setup_small_arrays(width, height);
+        draw = draw_small_arrays;
+        work_per_frame = SMALL_TRIANGLES;
+        unit = "Mtri/s";
     } else {
         return usage();
     }
@@ -372,5 +471,8 @@ int main(int argc, char **argv)
     free(lit_normals);
     free(small_positions);
     free(small_colors);
+    free(mesh_vertices);
+    free(mesh_indices);
+    free(small_vertex_colors);
     return 0;
 }

@@ -21,7 +21,7 @@ use std::process::Command;
 
 const WIDTH: usize = 1920;
 const HEIGHT: usize = 1080;
-const WORKLOADS: [&str; 5] = ["fill", "blend", "clear", "lit", "small"];
+const WORKLOADS: [&str; 7] = ["fill", "blend", "clear", "lit", "small", "lit_elements", "small_arrays"];
 /// Bytes a clear writes per pixel: RGBA8 colour and packed 24-bit depth + 8-bit stencil.
 const CLEAR_BYTES_PER_PIXEL: f64 = 8.0;
 /// Images agree when at most this share of pixels has a channel off by more than 2.
