@@ -20,9 +20,12 @@ fn builder_rejects_bad_configurations() {
         ContextError::InvalidStencilBits(4)
     );
     assert!(matches!(Context::builder(1 << 20, 8).build(), Err(ContextError::InvalidSize { .. })));
-    for bits in [0, 16, 24, 32] {
-        let ctx = Context::builder(4, 4).depth_stencil(bits, 8).build().unwrap();
-        assert_eq!(ctx.with(|gl| gl.get_integer(gl::DEPTH_BITS)).unwrap(), bits as i32);
+    // Depth and stencil share a 32-bit word per pixel: with stencil, depth has at most
+    // 24 bits (as Mesa chooses); without, 32 stay 32.
+    for (bits, stencil, expected) in [(0, 8, 0), (16, 8, 16), (24, 8, 24), (32, 8, 24), (32, 0, 32)] {
+        let ctx = Context::builder(4, 4).depth_stencil(bits, stencil).build().unwrap();
+        let got = ctx.with(|gl| (gl.get_integer(gl::DEPTH_BITS), gl.get_integer(gl::STENCIL_BITS))).unwrap();
+        assert_eq!(got, (expected, stencil as i32), "asked {bits}/{stencil}");
     }
 }
 

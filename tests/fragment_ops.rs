@@ -56,11 +56,11 @@ fn pixel(gl: &mut Gl, x: usize, y: usize) -> [u8; 4] {
 }
 
 fn stencil(gl: &mut Gl, x: usize, y: usize) -> u8 {
-    gl.framebuffer().stencil.as_ref().unwrap()[y * SIZE + x]
+    gl.framebuffer().depth_stencil.as_ref().unwrap().stencils()[y * SIZE + x]
 }
 
 fn depth(gl: &mut Gl, x: usize, y: usize) -> u32 {
-    gl.framebuffer().depth.as_ref().unwrap().values[y * SIZE + x]
+    gl.framebuffer().depth_stencil.as_ref().unwrap().depths()[y * SIZE + x]
 }
 
 fn int(gl: &mut Gl, pname: u32) -> i32 {

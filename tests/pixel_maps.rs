@@ -288,17 +288,17 @@ fn stencil_indices_go_through_s_to_s_with_map_stencil() {
             gl.window_pos3f(0.0, 0.0, 0.0);
             gl.pixel_mapusv(gl::PIXEL_MAP_S_TO_S, 4, &[10, 20, 30, 300]);
             gl.draw_pixels(2, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1, 7]);
-            let s = gl.framebuffer().stencil.as_ref().unwrap();
+            let s = gl.framebuffer().depth_stencil.as_ref().unwrap().stencils();
             assert_eq!([s[0], s[1]], [1, 7]); // MAP_STENCIL off
             gl.pixel_transferi(gl::MAP_STENCIL, 1);
             gl.draw_pixels(2, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1, 7]);
-            let s = gl.framebuffer().stencil.as_ref().unwrap();
+            let s = gl.framebuffer().depth_stencil.as_ref().unwrap().stencils();
             assert_eq!([s[0], s[1]], [20, (300 & 0xFF) as u8]);
             // Offset before the lookup; glCopyPixels maps too.
             gl.pixel_transferi(gl::INDEX_OFFSET, 1);
             gl.window_pos3f(4.0, 0.0, 0.0);
             gl.copy_pixels(0, 0, 1, 1, gl::STENCIL); // 20 + 1 = 21 → entry 1 → 20
-            let s = gl.framebuffer().stencil.as_ref().unwrap();
+            let s = gl.framebuffer().depth_stencil.as_ref().unwrap().stencils();
             assert_eq!(s[4], 20);
             // glReadPixels: offset then map, then the type's mask.
             let mut out = [0u8; 8];

@@ -132,7 +132,7 @@ fn draw_pixels_formats_zoom_and_transfer() {
             gl.pixel_transferi(gl::INDEX_OFFSET, 1);
             gl.stencil_mask(0x0F);
             gl.draw_pixels(2, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[0x20, 0x05]);
-            let s = gl.framebuffer().stencil.as_ref().unwrap();
+            let s = gl.framebuffer().depth_stencil.as_ref().unwrap().stencils();
             assert_eq!([s[0], s[1]], [0x01, 0x06]);
             // Errors.
             gl.draw_pixels(1, 1, gl::RGBA, gl::BITMAP, &[0; 4]);

@@ -177,8 +177,8 @@ fn render(backend: RasterBackend, threads: usize) -> Buffers {
             (
                 fb.front.to_vec(),
                 fb.back.clone().unwrap(),
-                fb.depth.as_ref().unwrap().values.clone(),
-                fb.stencil.clone().unwrap(),
+                fb.depth_stencil.as_ref().unwrap().depths().clone(),
+                fb.depth_stencil.as_ref().unwrap().stencils(),
             )
         })
         .unwrap()

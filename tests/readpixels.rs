@@ -401,7 +401,9 @@ fn depth_reads_back_cleared_values_exactly() {
         (32, 0x8000_0000, 0x3F00_0000, 0x8000, 128, 63, 0x4000_0000),
     ];
     for (bits, uint, float_bits, ushort, ubyte, byte, int) in cases {
-        let ctx = Context::builder(3, 2).depth_stencil(bits, 8).build().unwrap();
+        // 32 depth bits only without stencil (they share a word).
+        let stencil = if bits == 32 { 0 } else { 8 };
+        let ctx = Context::builder(3, 2).depth_stencil(bits, stencil).build().unwrap();
         ctx.with(|gl| {
             gl.clear_depth(0.5);
             gl.clear(gl::DEPTH_BUFFER_BIT);

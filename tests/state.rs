@@ -390,9 +390,9 @@ fn clear_honours_scissor_and_every_mask() {
         assert_eq!(fb.front[at(2, 5)], [0; 4]);
         assert_eq!(fb.front[at(1, 3)], [0; 4]);
         // Depth writes masked off: still the first clear's 1.0.
-        assert_eq!(fb.depth.as_ref().unwrap().values[at(3, 3)], 0xFFFF);
-        assert_eq!(fb.stencil.as_ref().unwrap()[at(3, 3)], 0x0F);
-        assert_eq!(fb.stencil.as_ref().unwrap()[at(0, 0)], 0);
+        assert_eq!(fb.depth_stencil.as_ref().unwrap().depths()[at(3, 3)], 0xFFFF);
+        assert_eq!(fb.depth_stencil.as_ref().unwrap().stencils()[at(3, 3)], 0x0F);
+        assert_eq!(fb.depth_stencil.as_ref().unwrap().stencils()[at(0, 0)], 0);
     })
     .unwrap();
 }

@@ -448,8 +448,8 @@ exports! {
     }
 
     /// The depth buffer of `c`: minigl keeps one `u32` per pixel, the depth value in its
-    /// low `GL_DEPTH_BITS` bits, bottom row first (as Mesa's copy is), so
-    /// `bytesPerValue` is 4. `GL_FALSE` and zeros if the context has no depth buffer, was
+    /// low `GL_DEPTH_BITS` bits and the stencil value (if any) in its top byte, bottom
+    /// row first — Mesa's `Z24_UNORM_S8_UINT` layout — so `bytesPerValue` is 4. `GL_FALSE` and zeros if the context has no depth buffer, was
     /// never bound to a buffer, or is current on another thread.
     ///
     /// The pointer is into the framebuffer's own depth storage (Mesa hands out a copy it
@@ -463,8 +463,8 @@ exports! {
                 .with(|gl| {
                     gl.finish();
                     let fb = gl.framebuffer();
-                    let depth = fb.depth.as_ref()?;
-                    Some((depth.values.as_ptr() as *mut c_void, fb.width(), fb.height()))
+                    let depth = fb.depth_stencil.as_ref().filter(|d| d.has_depth())?;
+                    Some((depth.words.as_ptr() as *mut c_void, fb.width(), fb.height()))
                 })
                 .ok()
                 .flatten()

@@ -226,7 +226,7 @@ impl Gl {
             func: color_ops.alpha.func,
             reference: to_unorm8(color_ops.alpha.reference),
         });
-        let stencil = (on(Cap::StencilTest) && self.fb.stencil.is_some()).then(|| {
+        let stencil = (on(Cap::StencilTest) && self.fb.has_stencil()).then(|| {
             [0, 1].map(|i| {
                 let f = &s.stencil.faces[i];
                 StencilFaceOps {
@@ -240,7 +240,7 @@ impl Gl {
                 }
             })
         });
-        let depth = (on(Cap::DepthTest) && self.fb.depth.is_some())
+        let depth = (on(Cap::DepthTest) && self.fb.has_depth())
             .then_some(DepthTest { func: s.depth.func, write: s.depth.depth_mask });
         // §4.1.10: the logic op, when enabled, replaces blending.
         let b = &color_ops.blend;

@@ -225,10 +225,11 @@ impl Gl {
             front,
             back,
         });
-        let depth = match (&self.fb.depth, mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth.depth_mask) {
-            (Some(d), true) => Some(d.quantize(self.state.depth.clear_depth)),
-            _ => None,
-        };
+        let depth =
+            match (&self.fb.depth_stencil, mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth.depth_mask) {
+                (Some(d), true) if d.has_depth() => Some(d.quantize(self.state.depth.clear_depth)),
+                _ => None,
+            };
         // GL 2.1 §4.2.3: the clear value is masked to the buffer's bits; the front write
         // mask applies (§4.2.2: clears use the front-face mask).
         let stencil = (mask & gl::STENCIL_BUFFER_BIT != 0).then(|| StencilClear {

@@ -18,6 +18,7 @@ use crate::enums as gl;
 use crate::error::{GlError, GlResult, non_negative_size};
 use crate::objects::lock;
 use crate::pipeline::fragment::{FragmentState, to_unorm8};
+use crate::pipeline::framebuffer::STENCIL_SHIFT;
 use crate::pipeline::pixel_rect::{self, RectState, Row, Zoom};
 use crate::pixel::transfer::{ColorTransfer, IndexToRgba, StencilTransfer};
 use crate::pixel::unpack::Unpacker;
@@ -347,10 +348,10 @@ impl Gl {
         non_negative_size(CALL, width, height)?;
         let ft = format_type(CALL, format, type_)?;
         match ft.format {
-            PixelFormat::DepthComponent if self.fb.depth.is_none() => {
+            PixelFormat::DepthComponent if !self.fb.has_depth() => {
                 return Err(GlError::invalid_operation(CALL, "DEPTH_COMPONENT without a depth buffer"));
             }
-            PixelFormat::StencilIndex if self.fb.stencil.is_none() => {
+            PixelFormat::StencilIndex if !self.fb.has_stencil() => {
                 return Err(GlError::invalid_operation(CALL, "STENCIL_INDEX without a stencil buffer"));
             }
             _ => {}
@@ -500,10 +501,10 @@ impl Gl {
                     Some(id) if self.fb.color(id).is_some() => Some(id),
                     _ => return Err(GlError::invalid_operation(CALL, "the read buffer does not exist")),
                 },
-                gl::DEPTH if self.fb.depth.is_none() => {
+                gl::DEPTH if !self.fb.has_depth() => {
                     return Err(GlError::invalid_operation(CALL, "DEPTH without a depth buffer"));
                 }
-                gl::STENCIL if self.fb.stencil.is_none() => {
+                gl::STENCIL if !self.fb.has_stencil() => {
                     return Err(GlError::invalid_operation(CALL, "STENCIL without a stencil buffer"));
                 }
                 gl::DEPTH | gl::STENCIL => None,
@@ -540,16 +541,18 @@ impl Gl {
             s.copy_depths.clear();
             s.copy_stencil.clear();
             let mut max = 1;
-            match (color, &self.fb.depth, &self.fb.stencil) {
-                (Some(id), _, _) => {
+            match (color, &self.fb.depth_stencil) {
+                (Some(id), _) => {
                     let src = self.fb.color(id).unwrap_or_default();
                     rows.for_each(|r| s.copy_colors.extend_from_slice(&src[r]));
                 }
-                (None, Some(d), _) if type_ == gl::DEPTH => {
+                (None, Some(d)) if type_ == gl::DEPTH && d.has_depth() => {
                     max = d.max_value();
-                    rows.for_each(|r| s.copy_depths.extend_from_slice(&d.values[r]));
+                    rows.for_each(|r| s.copy_depths.extend(d.words[r].iter().map(|&w| w & max)));
                 }
-                (None, _, Some(st)) => rows.for_each(|r| s.copy_stencil.extend_from_slice(&st[r])),
+                (None, Some(d)) if type_ != gl::DEPTH && d.has_stencil => rows.for_each(|r| {
+                    s.copy_stencil.extend(d.words[r].iter().map(|&w| (w >> STENCIL_SHIFT) as u8))
+                }),
                 _ => {}
             }
             for j in 0..h {

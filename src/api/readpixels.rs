@@ -81,10 +81,10 @@ impl Gl {
             PixelFormat::ColorIndex => {
                 return Err(GlError::invalid_operation(CALL, "COLOR_INDEX with RGBA colour buffers"));
             }
-            PixelFormat::DepthComponent if self.fb.depth.is_none() => {
+            PixelFormat::DepthComponent if !self.fb.has_depth() => {
                 return Err(GlError::invalid_operation(CALL, "DEPTH_COMPONENT without a depth buffer"));
             }
-            PixelFormat::StencilIndex if self.fb.stencil.is_none() => {
+            PixelFormat::StencilIndex if !self.fb.has_stencil() => {
                 return Err(GlError::invalid_operation(CALL, "STENCIL_INDEX without a stencil buffer"));
             }
             PixelFormat::DepthComponent => ReadSource::Depth,
@@ -143,16 +143,15 @@ impl Gl {
                 Some(pixels) => PackSource::Color(Image { pixels, width, height }),
                 None => return,
             },
-            ReadSource::Depth => match &self.fb.depth {
-                Some(d) => PackSource::Depth {
-                    image: Image { pixels: &d.values, width, height },
-                    max: d.max_value(),
-                },
-                None => return,
+            ReadSource::Depth => match &self.fb.depth_stencil {
+                Some(d) if d.has_depth() => {
+                    PackSource::Depth { image: Image { pixels: &d.words, width, height }, max: d.max_value() }
+                }
+                _ => return,
             },
-            ReadSource::Stencil => match &self.fb.stencil {
-                Some(s) => PackSource::Stencil(Image { pixels: s, width, height }),
-                None => return,
+            ReadSource::Stencil => match &self.fb.depth_stencil {
+                Some(d) if d.has_stencil => PackSource::Stencil(Image { pixels: &d.words, width, height }),
+                _ => return,
             },
         };
         plan.packer.pack_rect(source, &plan.transfer, &plan.layout, plan.x, plan.y, out);

@@ -5,7 +5,7 @@
 //! framebuffer (or the whole framebuffer), values are already converted to the buffers'
 //! fixed-point formats, and the colour targets are concrete buffers.
 
-use super::framebuffer::{ColorBufferId, Framebuffer, Rgba8};
+use super::framebuffer::{ColorBufferId, Framebuffer, Rgba8, STENCIL_SHIFT};
 
 /// A half-open window rectangle `[x0, x1) × [y0, y1)`, inside the framebuffer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,15 +79,29 @@ pub fn clear(fb: &mut Framebuffer, op: &ClearOp) {
             }
         }
     }
-    if let (Some(value), Some(depth)) = (op.depth, fb.depth.as_mut()) {
-        fill_rows(&mut depth.values, width, rect, |d| *d = value);
-    }
     if let (Some(value), Some(accum)) = (op.accum, fb.accum.as_mut()) {
         fill_rows(accum, width, rect, |a| *a = value);
     }
-    if let (Some(s), Some(stencil)) = (op.stencil, fb.stencil.as_mut()) {
-        let (value, mask) = (s.value, s.writemask);
-        fill_rows(stencil, width, rect, |v| *v = (*v & !mask) | (value & mask));
+    // Depth and stencil share a word: one pass for both, the bits of neither asked
+    // kept (a fill at memset speed when all of the word is cleared).
+    if let Some(buffer) = fb.depth_stencil.as_mut() {
+        let depth_mask = buffer.max_value();
+        let (mut value, mut mask) = (0u32, 0u32);
+        if let (Some(depth), true) = (op.depth, buffer.has_depth()) {
+            (value, mask) = (depth & depth_mask, depth_mask);
+        }
+        if let (Some(s), true) = (op.stencil, buffer.has_stencil) {
+            value |= (s.value as u32) << STENCIL_SHIFT;
+            mask |= (s.writemask as u32) << STENCIL_SHIFT;
+        }
+        let value = value & mask;
+        // Bits that are neither depth nor stencil are always 0: clearing them is free.
+        let used = depth_mask | if buffer.has_stencil { 0xFF << STENCIL_SHIFT } else { 0 };
+        if mask == used {
+            fill_rows(&mut buffer.words, width, rect, |w| *w = value);
+        } else if mask != 0 {
+            fill_rows(&mut buffer.words, width, rect, |w| *w = (*w & !mask) | value);
+        }
     }
 }
 
@@ -108,7 +122,7 @@ mod tests {
         })
         .unwrap();
         fb.front.fill([9, 9, 9, 9]);
-        fb.stencil.as_mut().unwrap().fill(0b1010_1010);
+        fb.depth_stencil.as_mut().unwrap().words.fill(0b1010_1010 << STENCIL_SHIFT | 0x1234);
         clear(
             &mut fb,
             &ClearOp {
@@ -128,10 +142,25 @@ mod tests {
         assert_eq!(fb.front[4 + 2], [255, 9, 0, 255]);
         assert_eq!(fb.front[4 + 3], [9, 9, 9, 9]);
         assert_eq!(fb.front[1], [9, 9, 9, 9]);
-        assert_eq!(fb.depth.as_ref().unwrap().values[5], 7);
-        assert_eq!(fb.depth.as_ref().unwrap().values[0], 0);
-        assert_eq!(fb.stencil.as_ref().unwrap()[5], 0b1010_1111);
+        let ds = fb.depth_stencil.as_ref().unwrap();
+        assert_eq!((ds.depth(5), ds.stencil(5)), (7, 0b1010_1111));
+        assert_eq!((ds.depth(0), ds.stencil(0)), (0x1234, 0b1010_1010));
         assert_eq!(fb.accum.as_ref().unwrap()[5], [1, -2, 3, -4]);
         assert_eq!(fb.accum.as_ref().unwrap()[0], [0; 4]);
+
+        // Depth alone keeps the stencil byte, stencil alone keeps the depth; both at
+        // once with every stencil bit writable fill whole words.
+        let clear_ds = |fb: &mut Framebuffer, depth: Option<u32>, stencil: Option<StencilClear>| {
+            let rect = PixelRect { x0: 0, y0: 0, x1: 4, y1: 3 };
+            clear(fb, &ClearOp { rect, color: None, depth, stencil, accum: None });
+        };
+        clear_ds(&mut fb, Some(0xFFFF), None);
+        let ds = fb.depth_stencil.as_ref().unwrap();
+        assert_eq!((ds.depth(0), ds.stencil(0), ds.stencil(5)), (0xFFFF, 0b1010_1010, 0b1010_1111));
+        clear_ds(&mut fb, None, Some(StencilClear { value: 3, writemask: 0xFF }));
+        let ds = fb.depth_stencil.as_ref().unwrap();
+        assert_eq!((ds.depth(0), ds.stencil(0)), (0xFFFF, 3));
+        clear_ds(&mut fb, Some(5), Some(StencilClear { value: 9, writemask: 0xFF }));
+        assert!(fb.depth_stencil.as_ref().unwrap().words.iter().all(|&w| w == 9 << STENCIL_SHIFT | 5));
     }
 }

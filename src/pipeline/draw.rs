@@ -129,7 +129,8 @@ pub fn run_elements(
     if !draw.has_effect() {
         return;
     }
-    let Scratch { shaded, outcodes, windows, polygon, spare, pieces, back_pieces, indices, remapped } = scratch;
+    let Scratch { shaded, outcodes, windows, polygon, spare, pieces, back_pieces, indices, remapped } =
+        scratch;
     vertex::run(&draw.vertex, vertices, shaded);
     let shaded = &*shaded;
     // Each vertex's window x, y, z and 1/w, worked out once (meaningful for the

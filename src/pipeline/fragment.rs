@@ -209,7 +209,7 @@ pub fn process_rgba8(
         return;
     }
     let index = fb.index(x, y);
-    if !ops.stencil_depth_pass(fb.stencil.as_deref_mut(), fb.depth.as_mut(), index, z, front_facing) {
+    if !ops.stencil_depth_pass(fb.depth_stencil.as_mut(), index, z, front_facing) {
         return;
     }
     // §4.1.8–§4.1.10 per colour buffer (each has its own destination), then §4.2.2.

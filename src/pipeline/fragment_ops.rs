@@ -9,7 +9,7 @@
 //!    [0, 255]; the fail / depth-fail / depth-pass operation updates the stored value
 //!    through the face's write mask;
 //! 3. depth test (§4.1.6): the fragment's window z quantized to the depth buffer's fixed
-//!    point ([`DepthRows::quantize`]), compared with the stored value, written when
+//!    point ([`DepthStencilRows::quantize`]), compared with the stored value, written when
 //!    the test passes and `glDepthMask` allows;
 //! 4. blending (§4.1.8) or, when `GL_COLOR_LOGIC_OP` is on, the logic op (§4.1.10),
 //!    which replaces it; dithering (§4.1.9) is the identity, as the spec permits (and as
@@ -30,7 +30,7 @@
 //! to 8 bits before adding, so it may differ by one step.
 
 use super::fragment::to_unorm8;
-use super::framebuffer::{DepthRows, Rgba8};
+use super::framebuffer::{DepthStencilRows, Rgba8, STENCIL_SHIFT};
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, LogicOp, StencilOp};
 
 /// The alpha test of one draw.
@@ -139,42 +139,48 @@ impl FragmentOps {
     }
 
     /// The stencil and depth tests of the fragment at `index` with window depth `z`,
-    /// updating both buffers as the spec says; whether the fragment survives.
+    /// updating the depth-stencil word as the spec says; whether the fragment survives.
     #[inline]
     pub fn stencil_depth_pass(
         &self,
-        stencil: Option<&mut [u8]>,
-        depth: Option<&mut DepthRows>,
+        buffer: Option<&mut DepthStencilRows>,
         index: usize,
         z: f32,
         front_facing: bool,
     ) -> bool {
-        let stencil = match (&self.stencil, stencil) {
-            (Some(faces), Some(buffer)) => {
+        let Some(buffer) = buffer else { return true };
+        let max = buffer.max;
+        let word = buffer.words[index];
+        let stencil = match &self.stencil {
+            Some(faces) if buffer.has_stencil => {
                 let face = &faces[if front_facing { 0 } else { 1 }];
-                let stored = buffer[index];
+                let stored = (word >> STENCIL_SHIFT) as u8;
                 if !face.passes(stored) {
-                    buffer[index] = face.update(stored, face.fail);
+                    let kept = word & !(0xFF << STENCIL_SHIFT);
+                    buffer.words[index] = kept | (face.update(stored, face.fail) as u32) << STENCIL_SHIFT;
                     return false;
                 }
-                Some((face, &mut buffer[index]))
+                Some((face, stored))
             }
             _ => None,
         };
-        let depth_passes = match (&self.depth, depth) {
-            (Some(test), Some(buffer)) => {
+        let mut new = word;
+        let depth_passes = match &self.depth {
+            Some(test) if max != 0 => {
                 let z = buffer.quantize(z as f64);
-                let passes = test.func.passes(z, buffer.values[index]);
+                let passes = test.func.passes(z, word & max);
                 if passes && test.write {
-                    buffer.values[index] = z;
+                    new = (new & !max) | z;
                 }
                 passes
             }
             _ => true,
         };
         if let Some((face, stored)) = stencil {
-            *stored = face.update(*stored, if depth_passes { face.depth_pass } else { face.depth_fail });
+            let op = if depth_passes { face.depth_pass } else { face.depth_fail };
+            new = (new & !(0xFF << STENCIL_SHIFT)) | (face.update(stored, op) as u32) << STENCIL_SHIFT;
         }
+        buffer.words[index] = new;
         depth_passes
     }
 }
@@ -352,8 +358,13 @@ mod tests {
         assert_eq!(f.update(0xFF, StencilOp::IncrWrap), 0xF0);
     }
 
-    fn depth_buffer(value: u32) -> crate::pipeline::framebuffer::DepthBuffer {
-        crate::pipeline::framebuffer::DepthBuffer { bits: 16, values: vec![value; 4] }
+    use crate::pipeline::framebuffer::DepthStencil;
+
+    /// Four words of a 16-bit depth buffer holding `value`, with stencil values
+    /// `stencil` in their top bytes when given.
+    fn depth_buffer(value: u32, stencil: Option<[u8; 4]>) -> DepthStencil {
+        let words = (0..4).map(|i| value | stencil.map_or(0, |s| (s[i] as u32) << STENCIL_SHIFT)).collect();
+        DepthStencil { depth_bits: 16, has_stencil: stencil.is_some(), words }
     }
 
     #[test]
@@ -362,22 +373,31 @@ mod tests {
             depth: Some(DepthTest { func: CompareFunc::Less, write: true }),
             ..Default::default()
         };
-        let mut d = depth_buffer(0x8000);
-        assert!(ops.stencil_depth_pass(None, Some(&mut d.rows()), 1, 0.25, true));
-        assert_eq!(d.values[1], d.quantize(0.25));
-        assert!(!ops.stencil_depth_pass(None, Some(&mut d.rows()), 1, 0.75, true));
-        assert_eq!(d.values[1], d.quantize(0.25));
+        let mut d = depth_buffer(0x8000, None);
+        assert!(ops.stencil_depth_pass(Some(&mut d.rows()), 1, 0.25, true));
+        assert_eq!(d.words[1], d.quantize(0.25));
+        assert!(!ops.stencil_depth_pass(Some(&mut d.rows()), 1, 0.75, true));
+        assert_eq!(d.words[1], d.quantize(0.25));
         ops.depth = Some(DepthTest { func: CompareFunc::Always, write: false });
-        assert!(ops.stencil_depth_pass(None, Some(&mut d.rows()), 1, 0.75, true));
-        assert_eq!(d.values[1], d.quantize(0.25));
+        assert!(ops.stencil_depth_pass(Some(&mut d.rows()), 1, 0.75, true));
+        assert_eq!(d.words[1], d.quantize(0.25));
         // No depth buffer: the test passes.
         ops.depth = Some(DepthTest { func: CompareFunc::Never, write: true });
-        assert!(ops.stencil_depth_pass(None, None, 1, 0.75, true));
+        assert!(ops.stencil_depth_pass(None, 1, 0.75, true));
+        let mut stencil_only = DepthStencil { depth_bits: 0, has_stencil: true, words: vec![7 << 24; 4] };
+        assert!(ops.stencil_depth_pass(Some(&mut stencil_only.rows()), 1, 0.75, true));
+        assert_eq!(stencil_only.words[1], 7 << 24);
         // Equal compares in fixed point: two depths in one step are equal.
         ops.depth = Some(DepthTest { func: CompareFunc::Equal, write: true });
         let q = d.quantize(0.5);
-        d.values[2] = q;
-        assert!(ops.stencil_depth_pass(None, Some(&mut d.rows()), 2, 0.5 + 1.0 / 200_000.0, true));
+        d.words[2] = q;
+        assert!(ops.stencil_depth_pass(Some(&mut d.rows()), 2, 0.5 + 1.0 / 200_000.0, true));
+        // Depth writes keep the stencil byte; the stencil byte is no part of the depth.
+        let mut d = depth_buffer(0x8000, Some([0xA5; 4]));
+        ops.depth = Some(DepthTest { func: CompareFunc::Less, write: true });
+        assert!(ops.stencil_depth_pass(Some(&mut d.rows()), 0, 0.25, true));
+        assert_eq!((d.depth(0), d.stencil(0)), (d.quantize(0.25), 0xA5));
+        assert!(!ops.stencil_depth_pass(Some(&mut d.rows()), 0, 0.3, true));
     }
 
     #[test]
@@ -393,25 +413,24 @@ mod tests {
             depth: Some(DepthTest { func: CompareFunc::Less, write: true }),
             ..Default::default()
         };
-        let mut d = depth_buffer(0x8000);
-        let mut s = vec![0u8, 1, 1, 5];
+        let mut d = depth_buffer(0x8000, Some([0, 1, 1, 5]));
         // Stencil fails: the fail op; depth untouched.
-        assert!(!ops.stencil_depth_pass(Some(&mut s), Some(&mut d.rows()), 0, 0.1, true));
-        assert_eq!((s[0], d.values[0]), (1, 0x8000));
+        assert!(!ops.stencil_depth_pass(Some(&mut d.rows()), 0, 0.1, true));
+        assert_eq!((d.stencil(0), d.depth(0)), (1, 0x8000));
         // Stencil passes, depth fails.
-        assert!(!ops.stencil_depth_pass(Some(&mut s), Some(&mut d.rows()), 1, 0.9, true));
-        assert_eq!(s[1], 0xFE);
-        // Both pass.
-        assert!(ops.stencil_depth_pass(Some(&mut s), Some(&mut d.rows()), 2, 0.1, true));
-        assert_eq!(s[2], 2);
+        assert!(!ops.stencil_depth_pass(Some(&mut d.rows()), 1, 0.9, true));
+        assert_eq!((d.stencil(1), d.depth(1)), (0xFE, 0x8000));
+        // Both pass: depth written too.
+        assert!(ops.stencil_depth_pass(Some(&mut d.rows()), 2, 0.1, true));
+        assert_eq!((d.stencil(2), d.depth(2)), (2, d.quantize(0.1)));
         // A back face uses the back function: 1 != 5 passes.
-        assert!(ops.stencil_depth_pass(Some(&mut s), Some(&mut d.rows()), 3, 0.1, false));
-        assert_eq!(s[3], 6);
+        assert!(ops.stencil_depth_pass(Some(&mut d.rows()), 3, 0.1, false));
+        assert_eq!(d.stencil(3), 6);
         // No depth test: the depth-pass op, whatever the depth.
         let ops = FragmentOps { depth: None, ..ops };
-        s[1] = 1;
-        assert!(ops.stencil_depth_pass(Some(&mut s), Some(&mut d.rows()), 1, 0.9, true));
-        assert_eq!((s[1], d.values[1]), (2, 0x8000));
+        d.words[1] = 0x8000 | 1 << STENCIL_SHIFT;
+        assert!(ops.stencil_depth_pass(Some(&mut d.rows()), 1, 0.9, true));
+        assert_eq!((d.stencil(1), d.depth(1)), (2, 0x8000));
     }
 
     fn blend(src: BlendFactor, dst: BlendFactor, equation: BlendEquation) -> Blend {

@@ -3,10 +3,13 @@
 //!
 //! Layout: row-major, **bottom row first** (GL window coordinates: pixel (x, y) is at
 //! index `y * width + x`, y = 0 at the bottom). Colour is RGBA8, one `[r, g, b, a]` per
-//! pixel. Depth is an unsigned fixed-point value in `0 ..= 2^bits − 1` (GL 2.1 §2.11.1)
-//! kept in a `u32` whatever the bit count (16, 24 or 32). Stencil is 8 bits. PNG export
-//! and OSMesa's `Y_UP = 0` flip rows at the edge, never here. The optional accumulation
-//! buffer holds four signed 16-bit normalized components per pixel.
+//! pixel. Depth and stencil share one `u32` word per pixel ([`DepthStencil`]), as
+//! llvmpipe stores them (`Z24_UNORM_S8_UINT`): depth, an unsigned fixed-point value in
+//! `0 ..= 2^bits − 1` (GL 2.1 §2.11.1, 16, 24 or 32 bits), in the low bits, and the 8
+//! stencil bits in the top byte; so a clear of both is one pass and a fragment loads one
+//! word. (A 32-bit depth buffer leaves no room: with stencil, depth has 24 bits.) PNG
+//! export and OSMesa's `Y_UP = 0` flip rows at the edge, never here. The optional
+//! accumulation buffer holds four signed 16-bit normalized components per pixel.
 //!
 //! The front colour buffer is a [`ColorStorage`]: the framebuffer's own memory, or —
 //! while an OSMesa-style caller buffer of exactly this layout is attached
@@ -108,17 +111,33 @@ pub enum ColorBufferId {
     Back,
 }
 
-/// A depth buffer: `bits` of fixed-point depth per pixel.
+/// Where the stencil value sits in a [`DepthStencil`] word.
+pub const STENCIL_SHIFT: u32 = 24;
+
+/// The depth and stencil buffers: one word per pixel, depth in its low `depth_bits`
+/// bits, stencil (if any) in its top 8 bits (the module docs).
 #[derive(Debug, Clone)]
-pub struct DepthBuffer {
-    pub bits: u8,
-    pub values: Vec<u32>,
+pub struct DepthStencil {
+    /// Bits of depth: 0 (stencil only), 16, 24, or 32 (then no stencil).
+    pub depth_bits: u8,
+    pub has_stencil: bool,
+    pub words: Vec<u32>,
 }
 
-impl DepthBuffer {
-    /// The largest stored value, the image of window depth 1.0.
+/// The largest depth value of `bits` bits, the image of window depth 1.0: also the mask
+/// of the depth bits in a word.
+fn depth_max(bits: u8) -> u32 {
+    if bits >= 32 { u32::MAX } else { (1u32 << bits) - 1 }
+}
+
+impl DepthStencil {
+    pub fn has_depth(&self) -> bool {
+        self.depth_bits > 0
+    }
+
+    /// The largest stored depth, the image of window depth 1.0 (the depth bits' mask).
     pub fn max_value(&self) -> u32 {
-        if self.bits >= 32 { u32::MAX } else { (1u32 << self.bits) - 1 }
+        depth_max(self.depth_bits)
     }
 
     /// Window depth in [0, 1] → fixed point, round to nearest (GL 2.1 §2.11.1).
@@ -126,9 +145,29 @@ impl DepthBuffer {
         quantize_depth(self.max_value(), depth)
     }
 
+    /// The depth of word `i`.
+    pub fn depth(&self, i: usize) -> u32 {
+        self.words[i] & self.max_value()
+    }
+
+    /// The stencil value of word `i`.
+    pub fn stencil(&self, i: usize) -> u8 {
+        (self.words[i] >> STENCIL_SHIFT) as u8
+    }
+
+    /// Every pixel's depth (for tests and tools).
+    pub fn depths(&self) -> Vec<u32> {
+        (0..self.words.len()).map(|i| self.depth(i)).collect()
+    }
+
+    /// Every pixel's stencil value (for tests and tools).
+    pub fn stencils(&self) -> Vec<u8> {
+        (0..self.words.len()).map(|i| self.stencil(i)).collect()
+    }
+
     /// All rows, for writing.
-    pub fn rows(&mut self) -> DepthRows<'_> {
-        DepthRows { max: self.max_value(), values: &mut self.values }
+    pub fn rows(&mut self) -> DepthStencilRows<'_> {
+        DepthStencilRows { max: self.max_value(), has_stencil: self.has_stencil, words: &mut self.words }
     }
 }
 
@@ -139,23 +178,29 @@ fn quantize_depth(max: u32, depth: f64) -> u32 {
     (depth.clamp(0.0, 1.0) * max as f64 + 0.5) as u32
 }
 
-/// Some rows of a depth buffer, for writing.
+/// Some rows of a [`DepthStencil`] buffer, for writing.
 #[derive(Debug)]
-pub struct DepthRows<'a> {
-    /// The largest stored value (window depth 1.0).
+pub struct DepthStencilRows<'a> {
+    /// The largest stored depth (window depth 1.0), the mask of the depth bits; 0
+    /// without depth.
     pub max: u32,
-    pub values: &'a mut [u32],
+    pub has_stencil: bool,
+    pub words: &'a mut [u32],
 }
 
-impl DepthRows<'_> {
+impl DepthStencilRows<'_> {
     #[inline]
     pub fn quantize(&self, depth: f64) -> u32 {
         quantize_depth(self.max, depth)
     }
+
+    pub fn has_depth(&self) -> bool {
+        self.max != 0
+    }
 }
 
-/// What the fragment stage writes: rows `[y0, y0 + rows)` of a framebuffer's colour,
-/// depth and stencil buffers, pixel (x, y) at index `(y − y0) · width + x` of each
+/// What the fragment stage writes: rows `[y0, y0 + rows)` of a framebuffer's colour
+/// and depth-stencil buffers, pixel (x, y) at index `(y − y0) · width + x` of each
 /// slice. [`Framebuffer::target`] is the whole framebuffer; [`Framebuffer::bands`]
 /// splits it into disjoint bands of rows, which different threads may write at once.
 #[derive(Debug)]
@@ -164,8 +209,7 @@ pub struct RenderTarget<'a> {
     pub y0: usize,
     pub front: &'a mut [Rgba8],
     pub back: Option<&'a mut [Rgba8]>,
-    pub depth: Option<DepthRows<'a>>,
-    pub stencil: Option<&'a mut [u8]>,
+    pub depth_stencil: Option<DepthStencilRows<'a>>,
 }
 
 impl RenderTarget<'_> {
@@ -182,8 +226,8 @@ pub struct Framebuffer {
     config: FramebufferConfig,
     pub front: ColorStorage,
     pub back: Option<Vec<Rgba8>>,
-    pub depth: Option<DepthBuffer>,
-    pub stencil: Option<Vec<u8>>,
+    /// Depth and stencil, when the framebuffer has either.
+    pub depth_stencil: Option<DepthStencil>,
     /// The accumulation buffer (GL 2.1 §4.2.4): per pixel r, g, b, a as signed
     /// normalized 16-bit values (v / 32767 in [−1, 1]), as Mesa stores it.
     pub accum: Option<Vec<[i16; 4]>>,
@@ -199,28 +243,46 @@ fn zeroed<T: Copy>(len: usize, value: T) -> Result<Vec<T>, TryReserveError> {
 impl Framebuffer {
     /// Allocates a framebuffer; fails (instead of aborting) if memory runs out. The
     /// caller has checked the dimensions against `MAX_DIMENSION` and the bit counts.
-    pub fn new(config: FramebufferConfig) -> Result<Self, TryReserveError> {
+    /// Depth and stencil share a word per pixel: 32 bits of depth asked with stencil
+    /// become 24 (Mesa's choice too), which [`Framebuffer::config`] then reports.
+    pub fn new(mut config: FramebufferConfig) -> Result<Self, TryReserveError> {
         debug_assert!(config.width <= MAX_DIMENSION && config.height <= MAX_DIMENSION);
         debug_assert!(matches!(config.depth_bits, 0 | 16 | 24 | 32));
         debug_assert!(matches!(config.stencil_bits, 0 | 8));
         debug_assert!(matches!(config.accum_bits, 0 | 16));
+        if config.stencil_bits > 0 {
+            config.depth_bits = config.depth_bits.min(24);
+        }
         let len = config.width * config.height;
         Ok(Framebuffer {
             config,
             front: ColorStorage::Owned(zeroed(len, [0; 4])?),
             back: if config.double_buffered { Some(zeroed(len, [0; 4])?) } else { None },
-            depth: if config.depth_bits > 0 {
-                Some(DepthBuffer { bits: config.depth_bits, values: zeroed(len, 0)? })
+            depth_stencil: if config.depth_bits > 0 || config.stencil_bits > 0 {
+                Some(DepthStencil {
+                    depth_bits: config.depth_bits,
+                    has_stencil: config.stencil_bits > 0,
+                    words: zeroed(len, 0)?,
+                })
             } else {
                 None
             },
-            stencil: if config.stencil_bits > 0 { Some(zeroed(len, 0)?) } else { None },
             accum: if config.accum_bits > 0 { Some(zeroed(len, [0; 4])?) } else { None },
         })
     }
 
     pub fn config(&self) -> FramebufferConfig {
         self.config
+    }
+
+    /// Whether the framebuffer has a depth buffer.
+    pub fn has_depth(&self) -> bool {
+        self.depth_stencil.as_ref().is_some_and(DepthStencil::has_depth)
+    }
+
+    /// Whether the framebuffer has a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        self.depth_stencil.as_ref().is_some_and(|d| d.has_stencil)
     }
     pub fn width(&self) -> usize {
         self.config.width
@@ -252,8 +314,7 @@ impl Framebuffer {
             y0: 0,
             front: &mut self.front,
             back: self.back.as_deref_mut(),
-            depth: self.depth.as_mut().map(DepthBuffer::rows),
-            stencil: self.stencil.as_deref_mut(),
+            depth_stencil: self.depth_stencil.as_mut().map(DepthStencil::rows),
         }
     }
 
@@ -266,8 +327,8 @@ impl Framebuffer {
             return Vec::new();
         }
         let mut back = self.back.as_deref_mut().map(|b| b.chunks_mut(chunk));
-        let mut depth = self.depth.as_mut().map(|d| (d.max_value(), d.values.chunks_mut(chunk)));
-        let mut stencil = self.stencil.as_deref_mut().map(|s| s.chunks_mut(chunk));
+        let mut depth_stencil =
+            self.depth_stencil.as_mut().map(|d| (d.max_value(), d.has_stencil, d.words.chunks_mut(chunk)));
         let mut bands = Vec::with_capacity(self.front.len().div_ceil(chunk));
         for (i, front) in self.front.chunks_mut(chunk).enumerate() {
             bands.push(RenderTarget {
@@ -275,10 +336,9 @@ impl Framebuffer {
                 y0: i * rows.max(1),
                 front,
                 back: back.as_mut().and_then(Iterator::next),
-                depth: depth
-                    .as_mut()
-                    .and_then(|(max, d)| d.next().map(|values| DepthRows { max: *max, values })),
-                stencil: stencil.as_mut().and_then(Iterator::next),
+                depth_stencil: depth_stencil.as_mut().and_then(|(max, has_stencil, d)| {
+                    d.next().map(|words| DepthStencilRows { max: *max, has_stencil: *has_stencil, words })
+                }),
             });
         }
         bands
@@ -357,19 +417,26 @@ mod tests {
     fn allocates_the_buffers_asked_for() {
         let fb = Framebuffer::new(config(24)).unwrap();
         assert_eq!(fb.front.len(), 8);
-        assert!(fb.back.is_some() && fb.stencil.is_some());
-        assert_eq!(fb.depth.as_ref().unwrap().max_value(), 0xFF_FFFF);
+        assert!(fb.back.is_some() && fb.has_stencil() && fb.has_depth());
+        assert_eq!(fb.depth_stencil.as_ref().unwrap().max_value(), 0xFF_FFFF);
+        // 32 depth bits leave no room for the stencil byte: 24 it is.
+        let fb = Framebuffer::new(config(32)).unwrap();
+        assert_eq!((fb.config().depth_bits, fb.depth_stencil.as_ref().unwrap().max_value()), (24, 0xFF_FFFF));
+        let fb = Framebuffer::new(FramebufferConfig { stencil_bits: 0, ..config(32) }).unwrap();
+        assert_eq!(fb.depth_stencil.as_ref().unwrap().max_value(), u32::MAX);
+        let fb = Framebuffer::new(config(0)).unwrap();
+        assert!(fb.has_stencil() && !fb.has_depth());
     }
 
     #[test]
     fn depth_quantizes_to_nearest() {
         let fb = Framebuffer::new(config(16)).unwrap();
-        let d = fb.depth.as_ref().unwrap();
+        let d = fb.depth_stencil.as_ref().unwrap();
         assert_eq!(d.quantize(1.0), 0xFFFF);
         assert_eq!(d.quantize(0.5), 32768); // 32767.5 rounds up
         assert_eq!(d.quantize(-3.0), 0);
-        let fb32 = Framebuffer::new(config(32)).unwrap();
-        assert_eq!(fb32.depth.as_ref().unwrap().quantize(1.0), u32::MAX);
+        let fb32 = Framebuffer::new(FramebufferConfig { stencil_bits: 0, ..config(32) }).unwrap();
+        assert_eq!(fb32.depth_stencil.as_ref().unwrap().quantize(1.0), u32::MAX);
     }
 
     #[test]

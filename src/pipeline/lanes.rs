@@ -13,7 +13,7 @@
 //! avoid what blocks vectorisation: `f32::clamp` (its NaN rules) becomes two
 //! compare-selects, and saturating `as` casts become unchecked conversions of values
 //! already clamped into range. Each has the same result as the scalar form it replaces
-//! (`fragment::to_unorm8`, `DepthRows::quantize`), tested below value for value, so a
+//! (`fragment::to_unorm8`, `DepthStencilRows::quantize`), tested below value for value, so a
 //! fragment shaded in lanes and one shaded alone are the same fragment.
 
 /// Fragments per span.
@@ -46,7 +46,7 @@ pub fn unorm8(c: &F32s) -> U32s {
 }
 
 /// Window depth → fixed point of largest value `max` ≤ 2^24 − 1 on each lane, round to
-/// nearest in f64: equal to `DepthRows::quantize` lane by lane.
+/// nearest in f64: equal to `DepthStencilRows::quantize` lane by lane.
 #[inline(always)]
 pub fn quantize_depth(z: &F32s, max: u32) -> U32s {
     debug_assert!(max <= 0xFF_FFFF);
@@ -174,7 +174,8 @@ mod tests {
     fn depth_quantization_equals_the_scalar_one() {
         for bits in [16u32, 24] {
             let max = (1u32 << bits) - 1;
-            let rows = crate::pipeline::framebuffer::DepthRows { max, values: &mut [] };
+            let rows =
+                crate::pipeline::framebuffer::DepthStencilRows { max, has_stencil: false, words: &mut [] };
             let mut seed = 7u32;
             for i in 0..200_000 {
                 seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);

@@ -14,6 +14,7 @@
 use super::clear::PixelRect;
 use super::fragment::{self, FragmentState};
 use super::framebuffer::{Framebuffer, Rgba8};
+use crate::pipeline::framebuffer::STENCIL_SHIFT;
 
 /// The resolved state of one pixel-rectangle command.
 #[derive(Debug, Clone)]
@@ -112,9 +113,10 @@ pub fn draw_row(
                         fragment::process_rgba8(&mut target, &state.fragment, x, y, d[i], true, state.color);
                     }
                     Row::Stencil { values, writemask } => {
-                        if let Some(s) = target.stencil.as_deref_mut() {
-                            let p = &mut s[y * width + x];
-                            *p = (*p & !writemask) | (values[i] & writemask);
+                        if let Some(ds) = target.depth_stencil.as_mut().filter(|ds| ds.has_stencil) {
+                            let w = &mut ds.words[y * width + x];
+                            let mask = (writemask as u32) << STENCIL_SHIFT;
+                            *w = (*w & !mask) | ((values[i] as u32) << STENCIL_SHIFT & mask);
                         }
                     }
                 }

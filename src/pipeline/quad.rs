@@ -309,14 +309,16 @@ fn fast_block_body<
     let (width, y0) = (t.width, t.y0);
     let block_start = (by - y0) * width + bx;
     // A 32-bit depth buffer quantizes beyond what the lanes' conversion holds.
-    let depth_in_lanes = !DEPTH || t.depth.as_ref().is_none_or(|d| d.max <= 0xFF_FFFF);
+    let depth_in_lanes = !DEPTH || t.depth_stencil.as_ref().is_none_or(|d| d.max <= 0xFF_FFFF);
     if bx + BLOCK > width || !depth_in_lanes {
         return general_block(t, s, tri, bx, by, mask);
     }
     let keep = s.keep_mask;
-    let RenderTarget { front, back, depth, .. } = t;
+    let RenderTarget { front, back, depth_stencil, .. } = t;
     let Some(color) = (if s.front { Some(&mut **front) } else { back.as_deref_mut() }) else { return };
-    let depth = depth.as_mut().filter(|_| DEPTH);
+    // Depth in the low bits of depth-stencil words (`max` masks them); a write keeps
+    // the stencil byte above.
+    let depth = depth_stencil.as_mut().filter(|d| DEPTH && d.has_depth());
     // The depth function as the outcomes it accepts: less, equal, greater.
     let accepts = |outcome: bool| 0u32.wrapping_sub(outcome as u32);
     let [less, equal, greater] = match s.ops.depth.map(|d| d.func).unwrap_or(CompareFunc::Always) {
@@ -334,13 +336,13 @@ fn fast_block_body<
     // A block's rows are far apart in memory, too short for the hardware to see a stream.
     prefetch_rows(color, block_start + BLOCK * width, width);
     if let Some(d) = &depth {
-        prefetch_rows(d.values, block_start + BLOCK * width, width);
+        prefetch_rows(d.words, block_start + BLOCK * width, width);
     }
     let Some(mut color_rows) = block_rows(color, block_start, width) else {
         return general_block(t, s, tri, bx, by, mask);
     };
     let mut depth_rows = match depth {
-        Some(d) => match block_rows(d.values, block_start, width) {
+        Some(d) => match block_rows(d.words, block_start, width) {
             Some(rows) => Some((d.max, rows)),
             None => return general_block(t, s, tri, bx, by, mask),
         },
@@ -376,7 +378,7 @@ fn fast_block_body<
             let quantized = lanes::quantize_depth(&z.at(r), *max);
             let stored = join(rows[2 * r], rows[2 * r + 1]);
             for l in 0..LANES {
-                let (z, d) = (quantized[l], stored[l]);
+                let (z, d) = (quantized[l], stored[l] & *max);
                 let passes = (less & accepts(z < d)) | (equal & accepts(z == d)) | (greater & accepts(z > d));
                 pass[l] &= passes;
             }
@@ -384,11 +386,12 @@ fn fast_block_body<
                 continue;
             }
             if WRITE {
-                let new = if pass == [u32::MAX; LANES] {
-                    quantized
-                } else {
-                    lanes::select(&pass, &quantized, &stored)
-                };
+                let mut written = quantized;
+                for l in 0..LANES {
+                    written[l] |= stored[l] & !*max;
+                }
+                let new =
+                    if pass == [u32::MAX; LANES] { written } else { lanes::select(&pass, &written, &stored) };
                 (*rows[2 * r], *rows[2 * r + 1]) = halves(&new);
             }
         }
@@ -506,7 +509,8 @@ mod tests {
             width: 37,
             height: 29,
             depth_bits: 24,
-            stencil_bits: 0,
+            // Stencil bytes beside the depths, which depth writes must keep.
+            stencil_bits: 8,
             double_buffered: false,
             accum_bits: 0,
         };
@@ -514,8 +518,8 @@ mod tests {
         for (i, p) in start.front.iter_mut().enumerate() {
             *p = [(i * 7) as u8, (i * 13) as u8, (i * 3) as u8, (i * 11) as u8];
         }
-        for (i, d) in start.depth.as_mut().unwrap().values.iter_mut().enumerate() {
-            *d = (i as u32 * 40_503) & 0xFF_FFFF;
+        for (i, d) in start.depth_stencil.as_mut().unwrap().words.iter_mut().enumerate() {
+            *d = ((i as u32 * 40_503) & 0xFF_FFFF) | (i as u32 * 29 & 0xFF) << 24;
         }
         let tris = [
             [
@@ -565,10 +569,12 @@ mod tests {
                 let mut target = fb.target();
                 tri.walk(None, |bx, by, mask| shader(&mut target, state, &tri, bx, by, mask));
             }
-            results.push((fb.front.clone(), fb.depth.as_ref().unwrap().values.clone()));
+            results.push((fb.front.clone(), fb.depth_stencil.as_ref().unwrap().words.clone()));
         }
         assert!(results[0].0 == results[1].0, "colour differs: {state:?}");
         assert!(results[0].1 == results[1].1, "depth differs: {state:?}");
+        let start_words = &start.depth_stencil.as_ref().unwrap().words;
+        assert!(results[0].1.iter().zip(start_words).all(|(a, b)| a >> 24 == b >> 24), "stencil changed");
         if state.ops.depth.is_none_or(|d| d.func == CompareFunc::Always) {
             assert_ne!(results[0].0, start.front, "nothing drawn");
         }

@@ -26,6 +26,7 @@
 use super::convert::{self, Component};
 use super::transfer::StencilTransfer;
 use super::{BitField, PixelFormat, PixelFormatType, PixelLayout, PixelType};
+use crate::pipeline::framebuffer::STENCIL_SHIFT;
 
 /// An image in memory: `width × height` values, row-major, bottom row first.
 #[derive(Debug, Clone, Copy)]
@@ -40,10 +41,11 @@ pub struct Image<'a, T> {
 pub enum PackSource<'a> {
     /// RGBA8 colour.
     Color(Image<'a, [u8; 4]>),
-    /// Fixed-point depth, `0 ..= max` standing for [0, 1].
+    /// Fixed-point depth, `0 ..= max` standing for [0, 1], in the low bits of
+    /// depth-stencil words (`max` masks them).
     Depth { image: Image<'a, u32>, max: u32 },
-    /// Stencil indices.
-    Stencil(Image<'a, u8>),
+    /// Stencil indices, in the top byte of depth-stencil words ([`STENCIL_SHIFT`]).
+    Stencil(Image<'a, u32>),
 }
 
 /// The pixel transfer of one read, resolved (see the module documentation).
@@ -314,12 +316,20 @@ fn pack_row(
 
 /// `GL_BITMAP`: each index masked to 1 bit (GL 2.1 §4.3.2, "Index masks": 1) and set
 /// into its bit, the byte's other bits kept.
-fn pack_bits(src: &[u8], transfer: &PackTransfer, layout: &PixelLayout, i0: usize, j: usize, dst: &mut [u8]) {
-    for (k, &index) in src.iter().enumerate() {
+fn pack_bits(
+    src: &[u32],
+    transfer: &PackTransfer,
+    layout: &PixelLayout,
+    i0: usize,
+    j: usize,
+    dst: &mut [u8],
+) {
+    for (k, &word) in src.iter().enumerate() {
         let (byte, mask) = layout.bit(i0 + k, j);
+        let index = stencil_of(word) as i64;
         let index = match transfer {
-            PackTransfer::Stencil(t) => t.apply(index as i64),
-            _ => index as i64,
+            PackTransfer::Stencil(t) => t.apply(index),
+            _ => index,
         };
         if let Some(b) = dst.get_mut(byte) {
             if index & 1 != 0 {
@@ -436,8 +446,15 @@ enum ScalarRow<'a> {
     Depth(&'a [u32], u32),
     /// Depths scaled and biased (then clamped) in single precision.
     ScaledDepth(&'a [u32], u32, f32, f32),
-    Index(&'a [u8]),
-    MappedIndex(&'a [u8], &'a StencilTransfer),
+    /// Depth-stencil words, their stencil index.
+    Index(&'a [u32]),
+    MappedIndex(&'a [u32], &'a StencilTransfer),
+}
+
+/// The stencil index of a depth-stencil word.
+#[inline]
+fn stencil_of(word: u32) -> u8 {
+    (word >> STENCIL_SHIFT) as u8
 }
 
 fn dispatch(scalar: Scalar, row: ScalarRow<'_>, out: &mut [u8]) {
@@ -445,23 +462,23 @@ fn dispatch(scalar: Scalar, row: ScalarRow<'_>, out: &mut [u8]) {
         match row {
             ScalarRow::Depth(src, max) => {
                 for (&q, dst) in src.iter().zip(out.chunks_exact_mut(T::BYTES)) {
-                    T::from_unorm(q, max).put(dst);
+                    T::from_unorm(q & max, max).put(dst);
                 }
             }
             ScalarRow::ScaledDepth(src, max, scale, bias) => {
                 for (&q, dst) in src.iter().zip(out.chunks_exact_mut(T::BYTES)) {
-                    let d = convert::unorm_to_float(q, max) * scale + bias;
+                    let d = convert::unorm_to_float(q & max, max) * scale + bias;
                     T::from_float(d.clamp(0.0, 1.0)).put(dst);
                 }
             }
             ScalarRow::Index(src) => {
-                for (&s, dst) in src.iter().zip(out.chunks_exact_mut(T::BYTES)) {
-                    T::from_index(s as i64).put(dst);
+                for (&w, dst) in src.iter().zip(out.chunks_exact_mut(T::BYTES)) {
+                    T::from_index(stencil_of(w) as i64).put(dst);
                 }
             }
             ScalarRow::MappedIndex(src, t) => {
-                for (&s, dst) in src.iter().zip(out.chunks_exact_mut(T::BYTES)) {
-                    T::from_index(t.apply(s as i64)).put(dst);
+                for (&w, dst) in src.iter().zip(out.chunks_exact_mut(T::BYTES)) {
+                    T::from_index(t.apply(stencil_of(w) as i64)).put(dst);
                 }
             }
         }
@@ -527,7 +544,8 @@ mod tests {
 
     #[test]
     fn bitmaps_set_only_their_bits() {
-        let stencil = [1u8, 0, 3, 2];
+        // Depth-stencil words: the depth bits are no part of the index.
+        let stencil = [1u32, 0, 3, 2].map(|s| s << STENCIL_SHIFT | 0xFF_FFFF);
         let image = Image { pixels: &stencil, width: 4, height: 1 };
         let (p, ft) = packer(PixelFormat::StencilIndex, PixelType::Bitmap);
         let modes = PixelStoreModes { skip_pixels: 2, ..Default::default() };
