@@ -519,7 +519,7 @@ mod tests {
             *p = [(i * 7) as u8, (i * 13) as u8, (i * 3) as u8, (i * 11) as u8];
         }
         for (i, d) in start.depth_stencil.as_mut().unwrap().words.iter_mut().enumerate() {
-            *d = ((i as u32 * 40_503) & 0xFF_FFFF) | (i as u32 * 29 & 0xFF) << 24;
+            *d = ((i as u32 * 40_503) & 0xFF_FFFF) | ((i as u32 * 29) & 0xFF) << 24;
         }
         let tris = [
             [
