@@ -71,13 +71,15 @@ fn build_library() -> Library {
     let static_lib = profile_dir.join("libminigl.a");
     assert!(shared.exists(), "{} missing after cargo build", shared.display());
     assert!(static_lib.exists(), "{} missing after cargo build", static_lib.display());
-    // Programs linked with -lminigl record the soname, libminigl.so.0: give it a file.
+    // Programs linked with -lminigl record the soname, libminigl.so.0; capi/build.rs
+    // leaves that link in the profile directory (checked here, not made, so that the
+    // README's link line is tested as a user runs it).
     let soname = profile_dir.join("libminigl.so.0");
-    if std::fs::symlink_metadata(&soname).is_err() {
-        std::os::unix::fs::symlink("libminigl.so", &soname)
-            .or_else(|e| if soname.exists() { Ok(()) } else { Err(e) })
-            .expect("create the libminigl.so.0 symlink");
-    }
+    assert!(
+        soname.exists(),
+        "{} missing or dangling after cargo build (capi/build.rs makes it)",
+        soname.display()
+    );
     Library { dir: profile_dir, shared, static_lib }
 }
 
