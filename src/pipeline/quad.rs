@@ -332,11 +332,14 @@ fn fast_block_body<
         CompareFunc::Always => [true, true, true],
     }
     .map(accepts);
-    // The block above is shaded next in this column of the tile: start loading its rows.
-    // A block's rows are far apart in memory, too short for the hardware to see a stream.
-    prefetch_rows(color, block_start + BLOCK * width, width);
-    if let Some(d) = &depth {
-        prefetch_rows(d.words, block_start + BLOCK * width, width);
+    // The block above is shaded next in this column of the tile, when the triangle
+    // reaches it: start loading its rows. A block's rows are far apart in memory, too
+    // short for the hardware to see a stream. (A small triangle seldom reaches it.)
+    if tri.rect.y1 > by + BLOCK {
+        prefetch_rows(color, block_start + BLOCK * width, width);
+        if let Some(d) = &depth {
+            prefetch_rows(d.words, block_start + BLOCK * width, width);
+        }
     }
     let Some(mut color_rows) = block_rows(color, block_start, width) else {
         return general_block(t, s, tri, bx, by, mask);
