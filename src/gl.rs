@@ -1041,8 +1041,13 @@ pub unsafe fn MultiDrawElements(
         }
         match unsafe { (slice(count, count_of(primcount)), slice(indices, count_of(primcount))) } {
             (Some(count), Some(indices)) => {
-                let indices: Vec<usize> = indices.iter().map(|&p| p as usize).collect();
-                unsafe { gl.multi_draw_elements(mode, count, type_, &indices) }
+                // The pointers as offsets, in a buffer the context keeps: no allocation
+                // per call once it has grown.
+                let mut offsets = std::mem::take(&mut gl.array_scratch.offsets);
+                offsets.clear();
+                offsets.extend(indices.iter().map(|&p| p as usize));
+                unsafe { gl.multi_draw_elements(mode, count, type_, &offsets) };
+                gl.array_scratch.offsets = offsets;
             }
             _ => null_pointer(gl, "glMultiDrawElements", "count or indices"),
         }

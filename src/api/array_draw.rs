@@ -63,6 +63,8 @@ pub struct Scratch {
     slots: Vec<u32>,
     unique: Vec<u32>,
     elements: Vec<u32>,
+    /// `glMultiDrawElements` from C: its index-list pointers as offsets (reused).
+    pub(crate) offsets: Vec<usize>,
 }
 
 impl Scratch {
