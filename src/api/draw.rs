@@ -91,8 +91,8 @@ impl Gl {
             },
             clip_planes: ClipPlanes::new(&user[..user_count]),
             viewport: Viewport {
-                x: v.x as f32,
-                y: v.y as f32,
+                x: crate::pipeline::viewport::bounded_origin(v.x),
+                y: crate::pipeline::viewport::bounded_origin(v.y),
                 width: v.width as f32,
                 height: v.height as f32,
                 near: v.near as f32,

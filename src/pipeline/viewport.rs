@@ -5,8 +5,22 @@
 //! A window vertex keeps 1/w_clip: the rasterizer needs it to interpolate varyings
 //! perspective-correctly (§3.5.1, equation 3.9).
 
+use super::framebuffer::MAX_DIMENSION;
 use super::vertex::{ClipVertex, MAX_VARYINGS, Varyings};
 use glam::Vec4;
+
+/// The range the transformation clamps a viewport's origin to (GL 4.1's
+/// `GL_VIEWPORT_BOUNDS_RANGE`; GL 2.1 sets no bound and `glGetIntegerv(GL_VIEWPORT)`
+/// keeps the value set). A viewport of width ≤ `MAX_DIMENSION` whose origin lies beyond
+/// it misses every framebuffer either way, so no pixel changes, while window
+/// coordinates stay small enough for the rasterizer's fixed-point edge functions (an
+/// origin near `i32::MAX` overflowed their i64 products).
+pub const VIEWPORT_BOUNDS: [i32; 2] = [-2 * MAX_DIMENSION as i32, MAX_DIMENSION as i32];
+
+/// A viewport origin coordinate as the transformation uses it.
+pub fn bounded_origin(c: i32) -> f32 {
+    c.clamp(VIEWPORT_BOUNDS[0], VIEWPORT_BOUNDS[1]) as f32
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Viewport {

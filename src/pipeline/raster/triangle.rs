@@ -45,12 +45,25 @@ pub const BLOCK: usize = 8;
 
 /// `v` on the fixed-point grid, rounded to nearest (halves away from zero, as
 /// `f32::round`, without its library call on baseline x86-64).
+///
+/// Clipped coordinates lie within the viewport, but NaN and infinite inputs survive
+/// clipping as NaN or ±∞ window coordinates (GL leaves those pixels undefined): NaN snaps
+/// to 0 (the cast) and anything beyond ±[`SNAP_LIMIT`] to the limit, so that the edge
+/// functions' differences and products (below 2^30 and 2^61) never overflow an i64.
 #[inline]
 fn snap(v: f32) -> i64 {
     let t = v * ONE;
     // From 2^23 on every f32 is an integer already (and adding ½ would round).
-    if t.abs() >= (1 << 23) as f32 { t as i64 } else { (t + 0.5f32.copysign(t)) as i64 }
+    if t.abs() >= (1 << 23) as f32 {
+        t.clamp(-SNAP_LIMIT, SNAP_LIMIT) as i64
+    } else {
+        (t + 0.5f32.copysign(t)) as i64
+    }
 }
+
+/// The largest magnitude of a snapped coordinate: 2^21 pixels, far beyond any viewport
+/// (whose origin the transformation bounds, `viewport::VIEWPORT_BOUNDS`).
+const SNAP_LIMIT: f32 = (1u64 << 29) as f32;
 
 /// The tie rule for an edge a → b of a counter-clockwise triangle (interior on the left)
 /// in GL's y-up window coordinates: *bottom* edges are horizontal with the interior
