@@ -216,8 +216,12 @@ impl<'a> Segment<'a> {
     }
 }
 
+/// Clamped to ±2^29 (2^21 pixels, far beyond any viewport) so that the non-finite or
+/// huge window coordinates NaN and ∞ inputs leave after clipping cannot overflow the
+/// i64 box and edge arithmetic below (as `triangle::snap`).
 fn snap(v: f32) -> i64 {
-    (v * ONE_F).round_ties_even() as i64
+    const LIMIT: f32 = (1u64 << 29) as f32;
+    (v * ONE_F).round_ties_even().clamp(-LIMIT, LIMIT) as i64
 }
 
 /// llvmpipe's `sign`: true for x ≥ 0 (so −0 counts as non-negative).
