@@ -136,13 +136,15 @@ pub fn bitmap(
 ) {
     let b = &state.bounds;
     let mut target = fb.target();
+    // The raster position may be huge (moved by glBitmap or set by glWindowPos): its
+    // floor saturates to ±i64::MAX, so the offsets saturate too.
     for j in 0..height {
-        let y = y0 + j as i64;
+        let y = y0.saturating_add(j as i64);
         if y < b.y0 as i64 || y >= b.y1 as i64 {
             continue;
         }
         for i in 0..width {
-            let x = x0 + i as i64;
+            let x = x0.saturating_add(i as i64);
             if x >= b.x0 as i64 && x < b.x1 as i64 && bit(i, j) {
                 fragment::process_rgba8(
                     &mut target,
