@@ -92,8 +92,10 @@ impl Gl {
         if self.reject_in_begin_end("glDepthRange") {
             return Default::default();
         }
-        self.state.viewport.near = near.clamp(0.0, 1.0);
-        self.state.viewport.far = far.clamp(0.0, 1.0);
+        // Clamped to [0, 1] (§2.11.1); a NaN, which `clamp` passes through, becomes 0.
+        let clamp = |d: f64| if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+        self.state.viewport.near = clamp(near);
+        self.state.viewport.far = clamp(far);
     }
 
     pub fn scissor(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
