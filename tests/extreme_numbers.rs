@@ -399,8 +399,9 @@ fn regression_depth_range_nan_reads_back_in_range() {
 }
 
 /// glInterleavedArrays with a null client pointer set the derived arrays at addresses
-/// 12, 24, … (null plus the format's offsets), which a draw then read: a segfault. The
-/// null pointer now stays null, and the draw is GL_INVALID_OPERATION.
+/// 12, 24, … (null plus the format's offsets, as the spec's equivalent commands give,
+/// and read back so), which a draw then read: a segfault. A client pointer in the first
+/// page now counts as null, and the draw is GL_INVALID_OPERATION.
 #[test]
 fn regression_interleaved_arrays_with_a_null_pointer() {
     context()

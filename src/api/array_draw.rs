@@ -182,6 +182,9 @@ fn fetcher(array: &ArrayPointer) -> Fetch {
     }
 }
 
+/// Client array pointers below this are null (see [`with_array_bytes`]).
+const NULL_PAGE: usize = 4096;
+
 /// Client memory as bytes: the one place minigl reads through a pointer an
 /// application gave for later use.
 ///
@@ -207,7 +210,10 @@ unsafe fn with_array_bytes<R>(
     let len = max as usize * array.step() + array.element_bytes();
     match &array.source {
         ArraySource::Client => {
-            if array.pointer == 0 {
+            // An address in the first page is null plus an offset (what
+            // glInterleavedArrays(format, stride, NULL) sets, as the spec's equivalent
+            // commands do): no system maps page zero, so it is null, never read.
+            if array.pointer < NULL_PAGE {
                 return Err(GlError::invalid_operation(call, "an enabled array has a null pointer"));
             }
             // SAFETY: the caller's contract.

@@ -360,10 +360,7 @@ impl Gl {
             self.check_vao_pointer(CALL, pointer)?;
             const F: usize = std::mem::size_of::<f32>();
             let stride = if stride == 0 { (layout.floats * F) as i32 } else { stride };
-            // A null client pointer stays null in every array it sets, so that a draw
-            // finds it (GL_INVALID_OPERATION) instead of reading at address 12 or 24.
-            let null_client = pointer == 0 && self.state.buffers.array.is_none();
-            let at = |floats: usize| if null_client { 0 } else { pointer.wrapping_add(floats * F) };
+            let at = |floats: usize| pointer.wrapping_add(floats * F);
             let unit = self.state.client_active_texture;
             for kind in
                 [ArrayKind::EdgeFlag, ArrayKind::Index, ArrayKind::SecondaryColor, ArrayKind::FogCoord]
