@@ -308,6 +308,12 @@ fn buffer_sources_are_recorded_at_pointer_time_and_checked_at_draw_time() {
         unsafe { gl.draw_arrays(gl::QUADS, 1, 4) };
         assert_eq!(gl.get_error(), gl::INVALID_OPERATION);
         assert_eq!(pixel(gl, 2, 2), [0, 0, 0, 0]);
+        // A count of 2^31 − 1 is checked against the buffer before any index list is
+        // built (that would be 8 GiB): an error at once.
+        let started = std::time::Instant::now();
+        unsafe { gl.draw_arrays(gl::TRIANGLES, 0, i32::MAX) };
+        assert_eq!(gl.get_error(), gl::INVALID_OPERATION);
+        assert!(started.elapsed().as_secs() < 5, "the huge draw took {:?}", started.elapsed());
         // Indices from an element buffer; one past the array's end.
         let ebo = buffer_with(gl, gl::ELEMENT_ARRAY_BUFFER, &[0, 1, 2, 3, 200]);
         assert_eq!(ints(gl, gl::ELEMENT_ARRAY_BUFFER_BINDING), ebo as i32);

@@ -365,8 +365,12 @@ impl Gl {
     ///
     /// # Safety
     /// Every enabled client array read must be valid for the largest index.
-    unsafe fn draw_runs(&mut self, call: &'static str, mode: PrimitiveMode) -> GlResult {
-        let Some(max) = self.array_scratch.indices.iter().copied().max() else { return Ok(()) };
+    /// Checks every array a draw reads up to vertex `max`: the position, and the enabled
+    /// attributes (buffer bounds, mapped buffers, null pointers).
+    ///
+    /// # Safety
+    /// As [`draw_runs`](Self::draw_runs).
+    unsafe fn check_arrays(&self, call: &'static str, max: u32) -> GlResult {
         let Some(position) = self.position_array() else { return Ok(()) };
         let a = &self.state.arrays;
         // The arrays fixed function reads: the position, and the enabled attributes.
@@ -376,6 +380,16 @@ impl Gl {
             // SAFETY: the caller's contract.
             unsafe { with_array_bytes(call, array, max, |_| ()) }?;
         }
+        Ok(())
+    }
+
+    unsafe fn draw_runs(&mut self, call: &'static str, mode: PrimitiveMode) -> GlResult {
+        let Some(max) = self.array_scratch.indices.iter().copied().max() else { return Ok(()) };
+        if self.position_array().is_none() {
+            return Ok(());
+        }
+        // SAFETY: the caller's contract.
+        unsafe { self.check_arrays(call, max) }?;
         // The batch's uniform values are the current ones; its material is the current
         // one, not the last glBegin's (draw_state reads `immediate_materials`).
         self.immediate_materials.clear();
@@ -472,16 +486,29 @@ impl Gl {
         self.array_scratch.indexed = false;
         let r = (|| {
             let mode = decode_mode(call, mode)?;
+            // Every range is checked, and the arrays against the largest vertex, before
+            // an index list is built: a huge count past a buffer's end is an error at
+            // once, not gigabytes of indices first.
+            let mut largest = None;
             for (&first, &count) in first.iter().zip(count) {
                 let count = checked_count(call, count)?;
                 if first < 0 {
                     return Err(GlError::invalid_value(call, format!("first {first} is negative")));
                 }
-                let start = self.array_scratch.indices.len();
-                let (first, n) = (first as u32, count as u32);
-                let end = first
-                    .checked_add(n)
+                let end = (first as u32)
+                    .checked_add(count as u32)
                     .ok_or_else(|| GlError::invalid_value(call, "first + count overflows"))?;
+                if count > 0 {
+                    largest = largest.max(Some(end - 1));
+                }
+            }
+            let (Some(max), Some(_)) = (largest, self.position_array()) else { return Ok(()) };
+            // SAFETY: the caller's contract.
+            unsafe { self.check_arrays(call, max) }?;
+            for (&first, &count) in first.iter().zip(count) {
+                let count = count as usize;
+                let start = self.array_scratch.indices.len();
+                let (first, end) = (first as u32, first as u32 + count as u32);
                 let out = &mut self.array_scratch.indices;
                 out.try_reserve(count)
                     .map_err(|_| GlError::out_of_memory(call, "no room for the indices"))?;
