@@ -74,6 +74,29 @@ fn vertex_arrays() {
     build_and_run("vertex_arrays");
 }
 
+/// A seeded random sequence of calls through the C ABI (see the program), run plainly
+/// and under valgrind's memcheck when it is installed.
+#[test]
+fn random_calls() {
+    build_and_run("random_calls");
+    let exe = build_c_program("random_calls", Linkage::Shared);
+    let Ok(output) = Command::new("valgrind")
+        .args(["--error-exitcode=99", "--quiet"])
+        .arg(&exe)
+        .env_remove("LD_LIBRARY_PATH")
+        .output()
+    else {
+        eprintln!("valgrind is not available; run without it only");
+        return;
+    };
+    assert!(
+        output.status.success(),
+        "under valgrind ({}):\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
 #[test]
 fn shared_library_has_the_soname() {
     let lib = library();
