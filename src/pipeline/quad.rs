@@ -171,34 +171,32 @@ fn general_block(t: &mut RenderTarget, s: &FragmentState, tri: &Triangle, bx: us
     tri.block_fragments(bx, by, mask, |f| fragment::process(t, s, f));
 }
 
-/// A plane over a block, in parts: [`Plane::column`] for each of its eight columns,
-/// worked out once, and [`Plane::row`] of a span's two rows when the span is shaded
-/// (a partly covered block skips its empty spans), so that a span's value is one
+/// A plane over a block, in parts: [`Plane::row`] for each of the block's eight rows
+/// and [`Plane::column`] for each of its eight columns, so that a span's value is one
 /// addition per lane ([`BlockPlane::at`]), equal to [`Plane::at`].
 struct BlockPlane {
-    plane: Plane,
-    fy0: f32,
+    rows: [f32; BLOCK],
     columns: [f32; BLOCK],
 }
-
-const STEPS: [f32; BLOCK] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
 
 impl BlockPlane {
     /// The plane over the block whose corner pixel is at offset (fx0, fy0).
     #[inline(always)]
     fn new(p: &Plane, fx0: f32, fy0: f32) -> Self {
+        const STEPS: [f32; BLOCK] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+        let mut rows = [0.0; BLOCK];
         let mut columns = [0.0; BLOCK];
         for i in 0..BLOCK {
+            rows[i] = p.row(fy0 + STEPS[i]);
             columns[i] = p.column(fx0 + STEPS[i]);
         }
-        BlockPlane { plane: *p, fy0, columns }
+        BlockPlane { rows, columns }
     }
 
     /// The values over span r (the block's pixel rows 2r and 2r + 1).
     #[inline(always)]
     fn at(&self, r: usize) -> F32s {
-        let lower = self.plane.row(self.fy0 + STEPS[2 * r]);
-        let upper = self.plane.row(self.fy0 + STEPS[2 * r + 1]);
+        let (lower, upper) = (self.rows[2 * r], self.rows[2 * r + 1]);
         let mut out = [0.0; LANES];
         for i in 0..SPAN_WIDTH {
             out[i] = lower + self.columns[i];
