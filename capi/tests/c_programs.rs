@@ -25,6 +25,27 @@ fn build_and_run(name: &str) {
     }
 }
 
+/// Runs the shared-linked `name` under valgrind's memcheck, which must report no
+/// invalid read or write; without valgrind installed, says so and returns.
+fn run_under_valgrind(name: &str) {
+    let exe = build_c_program(name, Linkage::Shared);
+    let Ok(output) = Command::new("valgrind")
+        .args(["--error-exitcode=99", "--quiet"])
+        .arg(&exe)
+        .env_remove("LD_LIBRARY_PATH")
+        .output()
+    else {
+        eprintln!("valgrind is not available; {name} ran without it only");
+        return;
+    };
+    assert!(
+        output.status.success(),
+        "{name} under valgrind ({}):\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
 #[test]
 fn two_threads() {
     build_and_run("two_threads");
@@ -51,22 +72,7 @@ fn null_pointers() {
 #[test]
 fn exit_with_buffer_freed() {
     build_and_run("exit_with_buffer_freed");
-    let exe = build_c_program("exit_with_buffer_freed", Linkage::Shared);
-    let Ok(output) = Command::new("valgrind")
-        .args(["--error-exitcode=99", "--quiet"])
-        .arg(&exe)
-        .env_remove("LD_LIBRARY_PATH")
-        .output()
-    else {
-        eprintln!("valgrind is not available; run without it only");
-        return;
-    };
-    assert!(
-        output.status.success(),
-        "under valgrind ({}):\n{}",
-        output.status,
-        String::from_utf8_lossy(&output.stderr)
-    );
+    run_under_valgrind("exit_with_buffer_freed");
 }
 
 #[test]
@@ -79,22 +85,7 @@ fn vertex_arrays() {
 #[test]
 fn random_calls() {
     build_and_run("random_calls");
-    let exe = build_c_program("random_calls", Linkage::Shared);
-    let Ok(output) = Command::new("valgrind")
-        .args(["--error-exitcode=99", "--quiet"])
-        .arg(&exe)
-        .env_remove("LD_LIBRARY_PATH")
-        .output()
-    else {
-        eprintln!("valgrind is not available; run without it only");
-        return;
-    };
-    assert!(
-        output.status.success(),
-        "under valgrind ({}):\n{}",
-        output.status,
-        String::from_utf8_lossy(&output.stderr)
-    );
+    run_under_valgrind("random_calls");
 }
 
 #[test]

@@ -71,9 +71,6 @@ struct Recorded {
     front: bool,
 }
 
-/// Floats a recorded vertex keeps before its varyings: x, y, z, 1/w.
-const VERTEX_HEADER: usize = PACKED_HEADER;
-
 /// The queued work of a context (see the module docs).
 #[derive(Debug)]
 pub struct Bins {
@@ -231,7 +228,7 @@ impl Bins {
     fn rasterize(&self, fb: &mut RenderTarget, p: &Recorded, tile: PixelRect, triangle: &mut Triangle) {
         let state = &self.states[p.state as usize];
         let bounds = intersect(state.bounds, tile);
-        let stride = VERTEX_HEADER + p.varyings as usize;
+        let stride = PACKED_HEADER + p.varyings as usize;
         let data = &self.vertex_data[p.first_vertex as usize..];
         let vertex = |i: usize| unpack_vertex(&data[i * stride..(i + 1) * stride]);
         let flat = (p.flat != NO_FLAT).then(|| &self.flats[p.flat as usize]);
@@ -262,9 +259,8 @@ impl Bins {
 /// keep are zero (its primitive's rasterization never reads them).
 #[inline]
 fn unpack_vertex(packed: &[f32]) -> WindowVertex {
-    let mut varyings = [0.0; MAX_VARYINGS];
-    varyings[..packed.len() - VERTEX_HEADER].copy_from_slice(&packed[VERTEX_HEADER..]);
-    WindowVertex { x: packed[0], y: packed[1], z: packed[2], inv_w: packed[3], varyings, edge_flag: true }
+    let header = [packed[0], packed[1], packed[2], packed[3]];
+    WindowVertex::from_parts(header, &packed[PACKED_HEADER..], true)
 }
 
 /// Records one draw's primitives (a [`PrimitiveSink`]).
@@ -324,7 +320,7 @@ impl Recorder<'_> {
         }
         let bins = &mut *self.bins;
         let varyings = varyings.min(MAX_VARYINGS);
-        let floats = vertices.len() * (VERTEX_HEADER + varyings);
+        let floats = vertices.len() * (PACKED_HEADER + varyings);
         if bins.vertex_data.len() + floats > MAX_VERTEX_FLOATS || bins.entries >= MAX_ENTRIES {
             // Flush now; this draw's state stays for what it records next.
             let state = bins.states.last().expect("a draw is being recorded").clone();

@@ -17,7 +17,7 @@ use super::raster;
 use super::raster::triangle::WindowParts;
 use super::setup::{self, PolygonSetup};
 use super::vertex::{self, ClipVertex, FixedFunctionVertex, ShadedBatch, VertexBatch, slot};
-use super::viewport::Viewport;
+use super::viewport::{Viewport, WindowVertex};
 
 /// The resolved state of one draw.
 #[derive(Debug, Clone)]
@@ -147,7 +147,7 @@ pub fn run_elements(
     let edge = |i: u32| vertices.edge_flag.get(i as usize);
     let window = |i: u32, edge_flag: bool| {
         let i = i as usize;
-        draw.viewport.to_window_parts(shaded.positions[i], shaded.varyings(i), edge_flag)
+        WindowVertex::from_parts(windows[i], shaded.varyings(i), edge_flag)
     };
     // Vertex i straight from the vertex stage's output, when it needs no clipping.
     let unclipped = |i: u32| {

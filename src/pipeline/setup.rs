@@ -257,23 +257,6 @@ impl<'a> Piece<'a> {
     pub fn edge_flag(&self, i: usize) -> bool {
         self.edge_flags[i]
     }
-
-    /// Vertex `i` widened to a [`WindowVertex`] (the varyings it does not keep are 0),
-    /// for the line and point rasterizers.
-    pub fn window_vertex(&self, i: usize) -> WindowVertex {
-        let v = self.vertex(i);
-        let mut varyings = [0.0; MAX_VARYINGS];
-        let kept = v.varyings();
-        varyings[..kept.len()].copy_from_slice(kept);
-        WindowVertex {
-            x: v.x(),
-            y: v.y(),
-            z: v.z(),
-            inv_w: v.inv_w(),
-            varyings,
-            edge_flag: self.edge_flags[i],
-        }
-    }
 }
 
 impl Pieces {
@@ -392,11 +375,10 @@ pub fn polygon(
                 let mut stipple = raster::line::StippleCounter::default();
                 let dz = offset.map(|o| o.of_triangle(&piece.vertex(0), &piece.vertex(1), &piece.vertex(2)));
                 let at = |i: usize| {
-                    let mut v = piece.window_vertex(i);
-                    if let Some(dz) = dz {
-                        v.z = (v.z + dz).clamp(0.0, 1.0);
-                    }
-                    v
+                    let vertex = piece.vertex(i);
+                    let z = dz.map_or(vertex.z(), |dz| OffsetVertex { vertex: &vertex, dz }.z());
+                    let header = [vertex.x(), vertex.y(), z, vertex.inv_w()];
+                    WindowVertex::from_parts(header, vertex.varyings(), piece.edge_flag(i))
                 };
                 let n = piece.len();
                 for k in (0..n).filter(|&k| piece.edge_flag(k)) {

@@ -44,22 +44,24 @@ pub struct WindowVertex {
     pub edge_flag: bool,
 }
 
+impl WindowVertex {
+    /// The vertex of window x, y, z and 1/w `header` whose leading varyings are
+    /// `varyings` (the rest 0): a packed vertex widened.
+    #[inline]
+    pub fn from_parts(header: [f32; 4], varyings: &[f32], edge_flag: bool) -> Self {
+        let [x, y, z, inv_w] = header;
+        let mut window = WindowVertex { x, y, z, inv_w, varyings: [0.0; MAX_VARYINGS], edge_flag };
+        let n = varyings.len().min(MAX_VARYINGS);
+        window.varyings[..n].copy_from_slice(&varyings[..n]);
+        window
+    }
+}
+
 impl Viewport {
     /// x_w = (p_x + 1) w/2 + x, y_w = (p_y + 1) h/2 + y, z_w = p_z (f − n)/2 + (n + f)/2.
     /// The clipper guarantees w > 0 for every vertex it passes on.
     pub fn to_window(&self, v: &ClipVertex) -> WindowVertex {
-        self.to_window_parts(v.position, &v.varyings, v.edge_flag)
-    }
-
-    /// [`to_window`](Self::to_window) of the vertex at clip `position` whose leading
-    /// varyings are `varyings` (the rest 0), straight from the vertex stage's packed
-    /// output.
-    #[inline]
-    pub fn to_window_parts(&self, position: Vec4, varyings: &[f32], edge_flag: bool) -> WindowVertex {
-        let [x, y, z, inv_w] = self.window_header(position);
-        let mut window = WindowVertex { x, y, z, inv_w, varyings: [0.0; MAX_VARYINGS], edge_flag };
-        window.varyings[..varyings.len()].copy_from_slice(varyings);
-        window
+        WindowVertex::from_parts(self.window_header(v.position), &v.varyings, v.edge_flag)
     }
 
     /// Window x, y, z and 1/w of clip-space `position`, exactly as
