@@ -8,16 +8,18 @@
 //! `OSMesaPixelStore` set them. The surface sits behind a mutex; the lock order is the
 //! surface, then the context's state (never the reverse).
 //!
-//! Rendering model. An `OSMESA_RGBA` / `GL_UNSIGNED_BYTE` buffer with `OSMESA_Y_UP`
-//! (the default) and no `OSMESA_ROW_LENGTH` padding is the context's colour buffer
-//! itself: the pipeline renders straight into the caller's memory, nothing is copied at
-//! flush points, and a newly bound buffer's contents are the colour buffer's (as classic
-//! Mesa's OSMesa rendered). Every other format and layout is rendered into the
-//! context's own single-buffered RGBA8 framebuffer and converted into the caller's
-//! buffer at every flush point (`glFlush`, `glFinish`, release, switching contexts), as
-//! Mesa's gallium OSMesa (`src/gallium/frontends/osmesa/osmesa.c`) does for all of them;
-//! re-binding the same buffer in another layout (`OSMesaPixelStore`) keeps the image.
-//! With `OSMESA_Y_UP` the first row in memory is the bottom row.
+//! Rendering model. An `OSMESA_RGBA` or `OSMESA_BGRA` / `GL_UNSIGNED_BYTE` buffer, in
+//! either row order (`OSMESA_Y_UP`) and with any `OSMESA_ROW_LENGTH`, is the context's
+//! colour buffer itself: the pipeline renders straight into the caller's memory (never
+//! touching the padding past each row's end), nothing is copied at flush points, and a
+//! newly bound buffer's contents are the colour buffer's (as classic Mesa's OSMesa
+//! rendered). The other formats (`OSMESA_ARGB`, `OSMESA_RGB`, `OSMESA_BGR`,
+//! `OSMESA_RGB_565`) are rendered into the context's own single-buffered RGBA8
+//! framebuffer and converted into the caller's buffer at every flush point (`glFlush`,
+//! `glFinish`, release, switching contexts), as Mesa's gallium OSMesa
+//! (`src/gallium/frontends/osmesa/osmesa.c`) does for every format; re-binding the same
+//! buffer in another layout (`OSMesaPixelStore`) keeps the image. With `OSMESA_Y_UP`
+//! (the default) the first row in memory is the bottom row.
 //!
 //! Behaviour follows Mesa's where it is defined; where Mesa would crash (a null handle,
 //! no current context, a null output pointer) minigl does nothing, writes zeros or

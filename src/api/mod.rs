@@ -161,7 +161,7 @@ impl Gl {
     /// Attaches (or detaches, with `None`) the caller-owned buffer the colour buffer is
     /// rendered or presented into. The buffer must have the framebuffer's size.
     ///
-    /// A buffer the pipeline can render into ([`ExternalBuffer::is_direct_for`]) becomes
+    /// A buffer the pipeline can render into ([`ExternalBuffer::direct_layout`]) becomes
     /// the front colour buffer itself; any other is converted into at flush points.
     /// Binding the same memory again in another layout (`OSMesaPixelStore`) keeps the
     /// framebuffer's image; new memory is the colour buffer as it stands (direct) or is
@@ -172,14 +172,19 @@ impl Gl {
         self.finish_rendering();
         let (w, h) = (self.fb.width(), self.fb.height());
         let same_memory = matches!((self.external, buffer), (Some(a), Some(b)) if a.ptr() == b.ptr());
-        let direct = buffer.filter(|b| b.is_direct_for(w, h) && self.fb.back.is_none());
-        if !(same_memory && direct.is_some() && self.fb.front_is_attached()) {
+        let direct =
+            buffer.filter(|_| self.fb.back.is_none()).and_then(|b| Some((b, b.direct_layout(w, h)?)));
+        let unchanged = self.fb.front_is_attached()
+            && same_memory
+            && direct.is_some_and(|(_, layout)| layout == self.fb.front_layout());
+        if !unchanged {
             self.fb.detach_front(same_memory);
-            if let Some(external) = direct {
-                // SAFETY: `ExternalBuffer::new`'s contract: valid for the whole buffer
-                // while attached; `is_direct_for` checked it has this framebuffer's front
-                // buffer layout. It is detached before any other buffer is attached.
-                unsafe { self.fb.attach_front(external.ptr() as *mut Rgba8, same_memory) };
+            if let Some((external, layout)) = direct {
+                // SAFETY: `ExternalBuffer::new`'s contract: valid for `row_length ×
+                // height` pixels while attached, `row_length ≥ width`; `direct_layout`
+                // checked it has this framebuffer's size and a format the pipeline
+                // writes. It is detached before any other buffer is attached.
+                unsafe { self.fb.attach_front(external.ptr() as *mut Rgba8, layout, same_memory) };
             }
         }
         self.external = buffer;

@@ -543,8 +543,11 @@ impl Gl {
             let mut max = 1;
             match (color, &self.fb.depth_stencil) {
                 (Some(id), _) => {
-                    let src = self.fb.color(id).unwrap_or_default();
-                    rows.for_each(|r| s.copy_colors.extend_from_slice(&src[r]));
+                    if let Some(src) = self.fb.color(id) {
+                        for sy in y0 as usize..y1 as usize {
+                            src.extend_row(sy, x0 as usize..x0 as usize + w, &mut s.copy_colors);
+                        }
+                    }
                 }
                 (None, Some(d)) if type_ == gl::DEPTH && d.has_depth() => {
                     max = d.max_value();

@@ -140,17 +140,24 @@ impl Gl {
         let (width, height) = (self.fb.width(), self.fb.height());
         let source = match plan.source {
             ReadSource::Color(id) => match self.fb.color(id) {
-                Some(pixels) => PackSource::Color(Image { pixels, width, height }),
+                Some(c) => PackSource::Color(Image {
+                    pixels: c.pixels,
+                    width,
+                    height,
+                    stride: c.layout.stride,
+                    top_down: c.layout.top_down,
+                    bgra: c.layout.bgra,
+                }),
                 None => return,
             },
             ReadSource::Depth => match &self.fb.depth_stencil {
                 Some(d) if d.has_depth() => {
-                    PackSource::Depth { image: Image { pixels: &d.words, width, height }, max: d.max_value() }
+                    PackSource::Depth { image: Image::packed(&d.words, width, height), max: d.max_value() }
                 }
                 _ => return,
             },
             ReadSource::Stencil => match &self.fb.depth_stencil {
-                Some(d) if d.has_stencil => PackSource::Stencil(Image { pixels: &d.words, width, height }),
+                Some(d) if d.has_stencil => PackSource::Stencil(Image::packed(&d.words, width, height)),
                 _ => return,
             },
         };

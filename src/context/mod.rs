@@ -447,11 +447,12 @@ impl Context {
         self.with(|gl| {
             gl.flush_rendering();
             let (w, h) = (gl.fb.width(), gl.fb.height());
-            let pixels = gl.fb.color(buffer)?;
-            let mut bytes = Vec::with_capacity(w * h * 4);
-            for row in pixels.chunks_exact(w.max(1)).rev() {
-                bytes.extend_from_slice(bytemuck::cast_slice(row));
+            let image = gl.fb.color(buffer)?;
+            let mut pixels = Vec::with_capacity(w * h);
+            for y in (0..h).rev() {
+                image.extend_row(y, 0..w, &mut pixels);
             }
+            let bytes = pixels.into_flattened();
             image::RgbaImage::from_raw(w as u32, h as u32, bytes)
         })
     }

@@ -8,7 +8,7 @@
 
 use super::clear::PixelRect;
 use super::fragment::to_unorm8;
-use super::framebuffer::{ColorBufferId, Framebuffer, Rgba8};
+use super::framebuffer::{ColorBufferId, Framebuffer};
 
 /// A `glAccum` operation with its value.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,27 +52,24 @@ pub fn apply(fb: &mut Framebuffer, op: AccumOp, rect: PixelRect, targets: AccumT
         return;
     }
     let width = fb.width();
-    let Framebuffer { front, back, accum, .. } = fb;
-    let Some(accum) = accum.as_mut() else { return };
+    // The accumulation buffer is taken out while the colour buffers are read or written
+    // (through their layouts), and put back.
+    let Some(mut accum) = fb.accum.take() else { return };
     let rows = rect.y0..rect.y1;
     let row_span = |y: usize| y * width + rect.x0..y * width + rect.x1;
     match op {
         AccumOp::Accum(value) | AccumOp::Load(value) => {
-            let source: &[Rgba8] = match targets.read {
-                Some(ColorBufferId::Front) => front,
-                Some(ColorBufferId::Back) => match back.as_deref() {
-                    Some(b) => b,
-                    None => return,
-                },
-                None => return,
-            };
-            let load = matches!(op, AccumOp::Load(_));
-            for y in rows {
-                for (a, c) in accum[row_span(y)].iter_mut().zip(&source[row_span(y)]) {
-                    for k in 0..4 {
-                        let colour = value * c[k] as f32 / 255.0;
-                        let base = if load { 0.0 } else { from_snorm16(a[k]) };
-                        a[k] = to_snorm16(base + colour);
+            if let Some(source) = targets.read.and_then(|id| fb.color(id)) {
+                let load = matches!(op, AccumOp::Load(_));
+                for y in rows {
+                    let colors = &source.row(y)[rect.x0..rect.x1];
+                    for (a, &c) in accum[row_span(y)].iter_mut().zip(colors) {
+                        let c = source.layout.swizzle(c);
+                        for k in 0..4 {
+                            let colour = value * c[k] as f32 / 255.0;
+                            let base = if load { 0.0 } else { from_snorm16(a[k]) };
+                            a[k] = to_snorm16(base + colour);
+                        }
                     }
                 }
             }
@@ -90,21 +87,23 @@ pub fn apply(fb: &mut Framebuffer, op: AccumOp, rect: PixelRect, targets: AccumT
         }
         AccumOp::Return(value) => {
             let mask = targets.color_mask;
-            for (wanted, buffer) in [(targets.front, Some(&mut **front)), (targets.back, back.as_deref_mut())]
-            {
-                let (true, Some(buffer)) = (wanted, buffer) else { continue };
+            for (wanted, id) in [(targets.front, ColorBufferId::Front), (targets.back, ColorBufferId::Back)] {
+                let (true, Some(mut buffer)) = (wanted, fb.color_mut(id)) else { continue };
                 for y in rows.clone() {
-                    for (p, a) in buffer[row_span(y)].iter_mut().zip(&accum[row_span(y)]) {
+                    for (x, a) in (rect.x0..rect.x1).zip(&accum[row_span(y)]) {
+                        let mut p = buffer.get(x, y);
                         for k in 0..4 {
                             if mask[k] {
                                 p[k] = to_unorm8(value * from_snorm16(a[k]));
                             }
                         }
+                        buffer.set(x, y, p);
                     }
                 }
             }
         }
     }
+    fb.accum = Some(accum);
 }
 
 #[cfg(test)]

@@ -68,13 +68,18 @@ pub fn clear(fb: &mut Framebuffer, op: &ClearOp) {
         let fill = u32::from_ne_bytes(value) & !keep;
         let targets = [(color.front, ColorBufferId::Front), (color.back, ColorBufferId::Back)];
         for (wanted, id) in targets {
-            if let (true, Some(buf)) = (wanted, fb.color_mut(id)) {
+            let (true, Some(mut buf)) = (wanted, fb.color_mut(id)) else { continue };
+            // The value and the mask in the buffer's byte order, each row where its
+            // layout puts it.
+            let layout = buf.layout;
+            let (value, keep, fill) =
+                (layout.swizzle(value), layout.swizzle_word(keep), layout.swizzle_word(fill));
+            for y in rect.y0..rect.y1 {
+                let row = &mut buf.row_mut(y)[rect.x0..rect.x1];
                 if keep == 0 {
-                    fill_rows(buf, width, rect, |p| *p = value);
+                    row.fill(value);
                 } else {
-                    fill_rows(buf, width, rect, |p| {
-                        *p = ((u32::from_ne_bytes(*p) & keep) | fill).to_ne_bytes()
-                    });
+                    row.iter_mut().for_each(|p| *p = ((u32::from_ne_bytes(*p) & keep) | fill).to_ne_bytes());
                 }
             }
         }

@@ -22,7 +22,7 @@
 //! Scissor and pixel ownership are already honoured by the rasterizers' bounds.
 
 use super::fragment_ops::FragmentOps;
-use super::framebuffer::{RenderTarget, Rgba8};
+use super::framebuffer::{ColorRows, RenderTarget, Rgba8};
 use super::phong::PhongShading;
 use super::raster::Fragment;
 use super::vertex::slot;
@@ -212,17 +212,20 @@ pub fn process_rgba8(
     if !ops.stencil_depth_pass(fb.depth_stencil.as_mut(), index, z, front_facing) {
         return;
     }
-    // §4.1.8–§4.1.10 per colour buffer (each has its own destination), then §4.2.2.
+    // §4.1.8–§4.1.10 per colour buffer (each has its own destination), then §4.2.2, in
+    // GL's R, G, B, A order whatever the buffer's.
     let keep = state.keep_mask;
-    let write = |p: &mut Rgba8| {
-        let color = u32::from_ne_bytes(ops.color.apply(color, *p));
-        *p = ((u32::from_ne_bytes(*p) & keep) | (color & !keep)).to_ne_bytes();
+    let row = y - fb.y0;
+    let write = |buffer: &mut ColorRows| {
+        let dst = buffer.get(x, row);
+        let color = u32::from_ne_bytes(ops.color.apply(color, dst));
+        buffer.set(x, row, ((u32::from_ne_bytes(dst) & keep) | (color & !keep)).to_ne_bytes());
     };
     if state.front {
-        write(&mut fb.front[index]);
+        write(&mut fb.front);
     }
     if let (true, Some(back)) = (state.back, fb.back.as_mut()) {
-        write(&mut back[index]);
+        write(back);
     }
 }
 

@@ -12,9 +12,16 @@
 //! accumulation buffer holds four signed 16-bit normalized components per pixel.
 //!
 //! The front colour buffer is a [`ColorStorage`]: the framebuffer's own memory, or —
-//! while an OSMesa-style caller buffer of exactly this layout is attached
-//! ([`Framebuffer::attach_front`]) — the caller's memory itself, so rendering needs no
-//! copy at flush points (DESIGN.md principle 9: once detached, never touched again).
+//! while an OSMesa-style caller buffer is attached ([`Framebuffer::attach_front`]) —
+//! the caller's memory itself, so rendering needs no copy at flush points (DESIGN.md
+//! principle 9: once detached, never touched again). Caller memory has its own
+//! [`ColorLayout`]: rows `stride` pixels apart (`OSMESA_ROW_LENGTH`), the top row first
+//! when `top_down` (`OSMESA_Y_UP` = 0), bytes B, G, R, A when `bgra`. Everything that
+//! touches colour goes through the layout: [`ColorRows`] (writing, by the fragment
+//! stage, clears and accumulation) and [`ColorImage`] (reading) address window row `y`
+//! at [`ColorLayout::row_start`] and convert pixels between GL's R, G, B, A and memory
+//! order with [`ColorLayout::swizzle`]. The framebuffer's own buffers are always
+//! [`ColorLayout::packed`]: R, G, B, A, bottom row first, `width` pixels per row.
 
 use std::collections::TryReserveError;
 
@@ -27,8 +34,9 @@ pub type Rgba8 = [u8; 4];
 pub enum ColorStorage {
     /// The framebuffer's own memory.
     Owned(Vec<Rgba8>),
-    /// Caller memory of `len` pixels, attached by [`Framebuffer::attach_front`] under
-    /// its contract; the owned buffer waits in `spare` for the detach.
+    /// Caller memory of `len` pixels in the framebuffer's `front_layout`, attached by
+    /// [`Framebuffer::attach_front`] under its contract; the owned buffer waits in
+    /// `spare` for the detach.
     Borrowed { ptr: *mut Rgba8, len: usize, spare: Vec<Rgba8> },
 }
 
@@ -87,6 +95,143 @@ impl PartialEq<Vec<Rgba8>> for ColorStorage {
 impl From<Vec<Rgba8>> for ColorStorage {
     fn from(v: Vec<Rgba8>) -> Self {
         ColorStorage::Owned(v)
+    }
+}
+
+/// How a colour buffer's pixels sit in memory (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ColorLayout {
+    /// Pixels from the start of one row to the start of the next (≥ the width).
+    pub stride: usize,
+    /// The first row in memory is the top row.
+    pub top_down: bool,
+    /// Each pixel's bytes are B, G, R, A (else R, G, B, A).
+    pub bgra: bool,
+}
+
+impl ColorLayout {
+    /// R, G, B, A, bottom row first, rows `width` pixels apart: the framebuffer's own.
+    pub fn packed(width: usize) -> Self {
+        ColorLayout { stride: width, top_down: false, bgra: false }
+    }
+
+    /// Where window row `y` (counted from the bottom) of a buffer of `rows` rows starts.
+    #[inline(always)]
+    pub fn row_start(&self, y: usize, rows: usize) -> usize {
+        debug_assert!(y < rows);
+        (if self.top_down { rows - 1 - y } else { y }) * self.stride
+    }
+
+    /// A pixel from GL's R, G, B, A to memory order, or back (the same exchange).
+    #[inline(always)]
+    pub fn swizzle(&self, p: Rgba8) -> Rgba8 {
+        if self.bgra { [p[2], p[1], p[0], p[3]] } else { p }
+    }
+
+    /// [`ColorLayout::swizzle`] on a pixel (or a mask of its bytes) seen as a `u32`.
+    #[inline(always)]
+    pub fn swizzle_word(&self, w: u32) -> u32 {
+        u32::from_ne_bytes(self.swizzle(w.to_ne_bytes()))
+    }
+}
+
+/// Some rows of a colour buffer, for writing: window rows `y0 .. y0 + rows` of the
+/// buffer they belong to (the caller keeps `y0`), in `pixels` in the order and with the
+/// stride of `layout`; row `r` (counted from the lowest) starts at [`ColorRows::row_start`].
+#[derive(Debug)]
+pub struct ColorRows<'a> {
+    pub pixels: &'a mut [Rgba8],
+    pub layout: ColorLayout,
+    pub width: usize,
+    pub rows: usize,
+}
+
+impl ColorRows<'_> {
+    #[inline(always)]
+    pub fn row_start(&self, r: usize) -> usize {
+        self.layout.row_start(r, self.rows)
+    }
+
+    /// The index of pixel `x` of row `r`.
+    #[inline(always)]
+    pub fn index(&self, x: usize, r: usize) -> usize {
+        debug_assert!(x < self.width);
+        self.row_start(r) + x
+    }
+
+    /// Row `r`'s `width` pixels, in memory order.
+    #[inline]
+    pub fn row_mut(&mut self, r: usize) -> &mut [Rgba8] {
+        let start = self.row_start(r);
+        &mut self.pixels[start..start + self.width]
+    }
+
+    /// The pixel at `x` of row `r`, as R, G, B, A.
+    #[inline]
+    pub fn get(&self, x: usize, r: usize) -> Rgba8 {
+        self.layout.swizzle(self.pixels[self.index(x, r)])
+    }
+
+    /// Sets the pixel at `x` of row `r` to the R, G, B, A value `p`.
+    #[inline]
+    pub fn set(&mut self, x: usize, r: usize, p: Rgba8) {
+        let i = self.index(x, r);
+        self.pixels[i] = self.layout.swizzle(p);
+    }
+}
+
+/// A whole colour buffer, for reading (the module docs on its layout).
+#[derive(Debug, Clone, Copy)]
+pub struct ColorImage<'a> {
+    pub pixels: &'a [Rgba8],
+    pub layout: ColorLayout,
+    pub width: usize,
+    pub height: usize,
+}
+
+impl<'a> ColorImage<'a> {
+    /// Window row `y`'s `width` pixels, in memory order.
+    #[inline]
+    pub fn row(&self, y: usize) -> &'a [Rgba8] {
+        let start = self.layout.row_start(y, self.height);
+        &self.pixels[start..start + self.width]
+    }
+
+    /// The pixel at (x, y), as R, G, B, A.
+    #[inline]
+    pub fn get(&self, x: usize, y: usize) -> Rgba8 {
+        self.layout.swizzle(self.row(y)[x])
+    }
+
+    /// Appends pixels `xs` of window row `y` to `out`, as R, G, B, A.
+    pub fn extend_row(&self, y: usize, xs: std::ops::Range<usize>, out: &mut Vec<Rgba8>) {
+        let row = &self.row(y)[xs];
+        if self.layout.bgra {
+            out.extend(row.iter().map(|&p| self.layout.swizzle(p)));
+        } else {
+            out.extend_from_slice(row);
+        }
+    }
+
+    /// Whether the pixels are [`ColorLayout::packed`]: `pixels[y * width + x]` is (x, y).
+    pub fn is_packed(&self) -> bool {
+        self.layout == ColorLayout::packed(self.width)
+    }
+}
+
+/// Copies every pixel of `from` to `to` (the same size), converting between layouts.
+fn copy_color(from: ColorImage<'_>, to: &mut ColorRows<'_>) {
+    debug_assert!((from.width, from.height) == (to.width, to.rows));
+    for y in 0..from.height {
+        let (src, swap) = (from.row(y), from.layout.bgra != to.layout.bgra);
+        let dst = to.row_mut(y);
+        if swap {
+            for (d, s) in dst.iter_mut().zip(src) {
+                *d = [s[2], s[1], s[0], s[3]];
+            }
+        } else {
+            dst.copy_from_slice(src);
+        }
     }
 }
 
@@ -200,20 +345,23 @@ impl DepthStencilRows<'_> {
 }
 
 /// What the fragment stage writes: rows `[y0, y0 + rows)` of a framebuffer's colour
-/// and depth-stencil buffers, pixel (x, y) at index `(y − y0) · width + x` of each
-/// slice. [`Framebuffer::target`] is the whole framebuffer; [`Framebuffer::bands`]
-/// splits it into disjoint bands of rows, which different threads may write at once.
+/// and depth-stencil buffers: pixel (x, y) of the depth-stencil slice at index
+/// `(y − y0) · width + x` ([`RenderTarget::index`]), of a colour buffer at its
+/// layout's place for row `y − y0` ([`ColorRows::index`]). [`Framebuffer::target`] is
+/// the whole framebuffer; [`Framebuffer::bands`] splits it into disjoint bands of
+/// rows, which different threads may write at once.
 #[derive(Debug)]
 pub struct RenderTarget<'a> {
     pub width: usize,
     pub y0: usize,
-    pub front: &'a mut [Rgba8],
-    pub back: Option<&'a mut [Rgba8]>,
+    pub front: ColorRows<'a>,
+    pub back: Option<ColorRows<'a>>,
     pub depth_stencil: Option<DepthStencilRows<'a>>,
 }
 
 impl RenderTarget<'_> {
-    /// The index of window pixel (x, y), which must lie in the target's rows.
+    /// The depth-stencil index of window pixel (x, y), which must lie in the target's
+    /// rows.
     #[inline]
     pub fn index(&self, x: usize, y: usize) -> usize {
         debug_assert!(y >= self.y0 && x < self.width);
@@ -225,6 +373,8 @@ impl RenderTarget<'_> {
 pub struct Framebuffer {
     config: FramebufferConfig,
     pub front: ColorStorage,
+    /// The front buffer's layout: packed, unless caller memory is attached.
+    front_layout: ColorLayout,
     pub back: Option<Vec<Rgba8>>,
     /// Depth and stencil, when the framebuffer has either.
     pub depth_stencil: Option<DepthStencil>,
@@ -257,6 +407,7 @@ impl Framebuffer {
         Ok(Framebuffer {
             config,
             front: ColorStorage::Owned(zeroed(len, [0; 4])?),
+            front_layout: ColorLayout::packed(config.width),
             back: if config.double_buffered { Some(zeroed(len, [0; 4])?) } else { None },
             depth_stencil: if config.depth_bits > 0 || config.stencil_bits > 0 {
                 Some(DepthStencil {
@@ -291,29 +442,40 @@ impl Framebuffer {
         self.config.height
     }
 
-    /// A colour buffer, if the framebuffer has it.
-    pub fn color(&self, id: ColorBufferId) -> Option<&[Rgba8]> {
-        match id {
-            ColorBufferId::Front => Some(&*self.front),
-            ColorBufferId::Back => self.back.as_deref(),
-        }
+    /// The front buffer's layout.
+    pub fn front_layout(&self) -> ColorLayout {
+        self.front_layout
     }
 
-    pub fn color_mut(&mut self, id: ColorBufferId) -> Option<&mut [Rgba8]> {
-        match id {
-            ColorBufferId::Front => Some(&mut *self.front),
-            ColorBufferId::Back => self.back.as_deref_mut(),
-        }
+    /// A colour buffer, if the framebuffer has it.
+    pub fn color(&self, id: ColorBufferId) -> Option<ColorImage<'_>> {
+        let (width, height) = (self.width(), self.height());
+        let (pixels, layout) = match id {
+            ColorBufferId::Front => (&*self.front, self.front_layout),
+            ColorBufferId::Back => (self.back.as_deref()?, ColorLayout::packed(width)),
+        };
+        Some(ColorImage { pixels, layout, width, height })
+    }
+
+    /// A colour buffer's rows, for writing, if the framebuffer has it.
+    pub fn color_mut(&mut self, id: ColorBufferId) -> Option<ColorRows<'_>> {
+        let (width, rows) = (self.width(), self.height());
+        let (pixels, layout) = match id {
+            ColorBufferId::Front => (&mut *self.front, self.front_layout),
+            ColorBufferId::Back => (self.back.as_deref_mut()?, ColorLayout::packed(width)),
+        };
+        Some(ColorRows { pixels, layout, width, rows })
     }
 
     /// The whole framebuffer as the fragment stage's target.
     pub fn target(&mut self) -> RenderTarget<'_> {
-        let width = self.width();
+        let (width, rows) = (self.width(), self.height());
+        let packed = ColorLayout::packed(width);
         RenderTarget {
             width,
             y0: 0,
-            front: &mut self.front,
-            back: self.back.as_deref_mut(),
+            front: ColorRows { pixels: &mut self.front, layout: self.front_layout, width, rows },
+            back: self.back.as_deref_mut().map(|pixels| ColorRows { pixels, layout: packed, width, rows }),
             depth_stencil: self.depth_stencil.as_mut().map(DepthStencil::rows),
         }
     }
@@ -321,21 +483,38 @@ impl Framebuffer {
     /// The framebuffer as bands of `rows` rows each (the last may be shorter), bottom
     /// band first: disjoint targets.
     pub fn bands(&mut self, rows: usize) -> Vec<RenderTarget<'_>> {
-        let width = self.width();
-        let chunk = rows.max(1) * width;
-        if chunk == 0 {
+        let (width, height, rows) = (self.width(), self.height(), rows.max(1));
+        let chunk = rows * width;
+        if chunk == 0 || height == 0 {
             return Vec::new();
         }
+        let band_rows = |i: usize| rows.min(height - i * rows);
+        let layout = self.front_layout;
+        // The front buffer's bands in window order: from the end of memory when its
+        // rows run top-down. Each band of `rows` rows holds `rows · stride` pixels.
+        let front_chunk = rows * layout.stride;
+        let mut front: Box<dyn Iterator<Item = &mut [Rgba8]>> = if layout.top_down {
+            Box::new(self.front.rchunks_mut(front_chunk))
+        } else {
+            Box::new(self.front.chunks_mut(front_chunk))
+        };
         let mut back = self.back.as_deref_mut().map(|b| b.chunks_mut(chunk));
         let mut depth_stencil =
             self.depth_stencil.as_mut().map(|d| (d.max_value(), d.has_stencil, d.words.chunks_mut(chunk)));
-        let mut bands = Vec::with_capacity(self.front.len().div_ceil(chunk));
-        for (i, front) in self.front.chunks_mut(chunk).enumerate() {
+        let count = height.div_ceil(rows);
+        let mut bands = Vec::with_capacity(count);
+        for i in 0..count {
+            let Some(pixels) = front.next() else { break };
             bands.push(RenderTarget {
                 width,
-                y0: i * rows.max(1),
-                front,
-                back: back.as_mut().and_then(Iterator::next),
+                y0: i * rows,
+                front: ColorRows { pixels, layout, width, rows: band_rows(i) },
+                back: back.as_mut().and_then(Iterator::next).map(|pixels| ColorRows {
+                    pixels,
+                    layout: ColorLayout::packed(width),
+                    width,
+                    rows: band_rows(i),
+                }),
                 depth_stencil: depth_stencil.as_mut().and_then(|(max, has_stencil, d)| {
                     d.next().map(|words| DepthStencilRows { max: *max, has_stencil: *has_stencil, words })
                 }),
@@ -344,30 +523,35 @@ impl Framebuffer {
         bands
     }
 
-    /// Makes the caller's memory at `ptr` the front colour buffer until
-    /// [`Framebuffer::detach_front`] or the framebuffer is dropped. With `carry`, the
-    /// framebuffer's image is first copied into it (the same buffer, bound again in
-    /// this layout); without, the memory's own contents are the framebuffer's from now
-    /// on (as Mesa's OSMesa binds a buffer). Only for a single-buffered framebuffer
-    /// (front and back never exchange caller memory).
+    /// Makes the caller's memory at `ptr`, laid out as `layout` says, the front colour
+    /// buffer until [`Framebuffer::detach_front`] or the framebuffer is dropped. With
+    /// `carry`, the framebuffer's image is first copied into it (the same buffer, bound
+    /// again in this layout); without, the memory's own contents are the framebuffer's
+    /// from now on (as Mesa's OSMesa binds a buffer). Only for a single-buffered
+    /// framebuffer (front and back never exchange caller memory). Pixels between the end
+    /// of a row and the start of the next (`stride` > width) are never touched.
     ///
     /// # Safety
-    /// `ptr` must be valid for reads and writes of `width × height` RGBA8 pixels, rows
-    /// bottom-up with no padding, and not be accessed by anyone else during minigl
-    /// calls, until it is detached.
-    pub unsafe fn attach_front(&mut self, ptr: *mut Rgba8, carry: bool) {
-        debug_assert!(self.back.is_none() && !ptr.is_null());
+    /// `ptr` must be valid for reads and writes of `layout.stride × height` RGBA8
+    /// pixels (`layout.stride ≥ width`), and not be accessed by anyone else during
+    /// minigl calls, until it is detached.
+    pub unsafe fn attach_front(&mut self, ptr: *mut Rgba8, layout: ColorLayout, carry: bool) {
+        debug_assert!(self.back.is_none() && !ptr.is_null() && layout.stride >= self.width());
         self.detach_front(false);
-        let len = self.width() * self.height();
+        let (width, height) = (self.width(), self.height());
+        let len = layout.stride * height;
         let ColorStorage::Owned(spare) = std::mem::replace(&mut self.front, ColorStorage::Owned(Vec::new()))
         else {
             unreachable!("detached above")
         };
         if carry {
             // SAFETY: the caller's contract: valid for `len` pixels.
-            unsafe { std::slice::from_raw_parts_mut(ptr, len) }.copy_from_slice(&spare[..len]);
+            let pixels = unsafe { std::slice::from_raw_parts_mut(ptr, len) };
+            let from = ColorImage { pixels: &spare, layout: self.front_layout, width, height };
+            copy_color(from, &mut ColorRows { pixels, layout, width, rows: height });
         }
         self.front = ColorStorage::Borrowed { ptr, len, spare };
+        self.front_layout = layout;
     }
 
     /// Goes back to the framebuffer's own front buffer. With `keep`, the image in the
@@ -375,12 +559,17 @@ impl Framebuffer {
     /// without, the caller's memory is not read again (it may already be freed) and the
     /// own buffer holds what it held before the attach.
     pub fn detach_front(&mut self, keep: bool) {
+        let (width, height) = (self.width(), self.height());
+        let packed = ColorLayout::packed(width);
         if let ColorStorage::Borrowed { ptr, len, spare } = &mut self.front {
             if keep {
                 // SAFETY: still attached: `attach_front`'s contract holds.
-                spare.copy_from_slice(unsafe { std::slice::from_raw_parts(*ptr, *len) });
+                let pixels = unsafe { std::slice::from_raw_parts(*ptr, *len) };
+                let from = ColorImage { pixels, layout: self.front_layout, width, height };
+                copy_color(from, &mut ColorRows { pixels: spare, layout: packed, width, rows: height });
             }
             self.front = ColorStorage::Owned(std::mem::take(spare));
+            self.front_layout = packed;
         }
     }
 

@@ -4,9 +4,10 @@
 //! The caller's buffer holds `height` rows of `row_length` pixels in one of OSMesa's
 //! formats. With `y_up` the first row in memory is the bottom row (GL order, OSMesa's
 //! default); without it the first row is the top row. Pixels are converted from the
-//! RGBA8 colour buffer when the context flushes (`glFlush`, `glFinish`, release).
+//! RGBA8 colour buffer when the context flushes (`glFlush`, `glFinish`, release) —
+//! unless the pipeline renders into the buffer itself ([`ExternalBuffer::direct_layout`]).
 
-use super::framebuffer::Rgba8;
+use super::framebuffer::{ColorLayout, Rgba8};
 
 /// OSMesa's pixel formats with `GL_UNSIGNED_BYTE` (GL_UNSIGNED_SHORT_5_6_5 for 565).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,15 +90,21 @@ impl ExternalBuffer {
         self.ptr
     }
 
-    /// Whether the pipeline can render straight into this buffer as the front colour
-    /// buffer of a `width` × `height` framebuffer: the bytes R, G, B, A, bottom row
-    /// first, rows without padding, the framebuffer's size. Other layouts are converted
-    /// at flush points ([`ExternalBuffer::present`]).
-    pub fn is_direct_for(&self, width: usize, height: usize) -> bool {
-        self.format == ExternalFormat::Rgba
-            && self.y_up
-            && self.row_length == self.width
-            && (self.width, self.height) == (width, height)
+    /// The layout in which the pipeline renders straight into this buffer as the front
+    /// colour buffer of a `width` × `height` framebuffer, if it can: bytes R, G, B, A or
+    /// B, G, R, A, either row order, any row length, the framebuffer's size. Other
+    /// formats are converted at flush points ([`ExternalBuffer::present`]).
+    pub fn direct_layout(&self, width: usize, height: usize) -> Option<ColorLayout> {
+        let bgra = match self.format {
+            ExternalFormat::Rgba => false,
+            ExternalFormat::Bgra => true,
+            _ => return None,
+        };
+        ((self.width, self.height) == (width, height)).then_some(ColorLayout {
+            stride: self.row_length,
+            top_down: !self.y_up,
+            bgra,
+        })
     }
 
     /// Copies `color` (bottom row first, `width` × `height`) into the caller's buffer.

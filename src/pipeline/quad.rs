@@ -307,15 +307,21 @@ fn fast_block_body<
     mask: u64,
 ) {
     let (width, y0) = (t.width, t.y0);
-    let block_start = (by - y0) * width + bx;
+    let (row, block_start) = (by - y0, (by - y0) * width + bx);
     // A 32-bit depth buffer quantizes beyond what the lanes' conversion holds.
     let depth_in_lanes = !DEPTH || t.depth_stencil.as_ref().is_none_or(|d| d.max <= 0xFF_FFFF);
-    if bx + BLOCK > width || !depth_in_lanes {
+    if bx + BLOCK > width || row + BLOCK > t.front.rows || !depth_in_lanes {
         return general_block(t, s, tri, bx, by, mask);
     }
-    let keep = s.keep_mask;
     let RenderTarget { front, back, depth_stencil, .. } = t;
-    let Some(color) = (if s.front { Some(&mut **front) } else { back.as_deref_mut() }) else { return };
+    let Some(color) = (if s.front { Some(front) } else { back.as_mut() }) else { return };
+    // The colour buffer's layout: its rows' stride and order, and its byte order, which
+    // the colour mask, the flat colour and the packing follow (blending treats red,
+    // green and blue alike and alpha stays in the last byte).
+    let layout = color.layout;
+    let keep = layout.swizzle_word(s.keep_mask);
+    // The block's lowest row in memory: its top row when rows run top-down.
+    let lowest = |r: usize| color.row_start(if layout.top_down { r + BLOCK - 1 } else { r });
     // Depth in the low bits of depth-stencil words (`max` masks them); a write keeps
     // the stencil byte above.
     let depth = depth_stencil.as_mut().filter(|d| DEPTH && d.has_depth());
@@ -335,15 +341,19 @@ fn fast_block_body<
     // The block above is shaded next in this column of the tile, when the triangle
     // reaches it: start loading its rows. A block's rows are far apart in memory, too
     // short for the hardware to see a stream. (A small triangle seldom reaches it.)
-    if tri.rect.y1 > by + BLOCK {
-        prefetch_rows(color, block_start + BLOCK * width, width);
+    if tri.rect.y1 > by + BLOCK && row + 2 * BLOCK <= color.rows {
+        prefetch_rows(color.pixels, lowest(row + BLOCK) + bx, layout.stride);
         if let Some(d) = &depth {
             prefetch_rows(d.words, block_start + BLOCK * width, width);
         }
     }
-    let Some(mut color_rows) = block_rows(color, block_start, width) else {
+    let color_start = lowest(row) + bx;
+    let Some(mut color_rows) = block_rows(color.pixels, color_start, layout.stride) else {
         return general_block(t, s, tri, bx, by, mask);
     };
+    if layout.top_down {
+        color_rows.reverse();
+    }
     let mut depth_rows = match depth {
         Some(d) => match block_rows(d.words, block_start, width) {
             Some(rows) => Some((d.max, rows)),
@@ -356,7 +366,7 @@ fn fast_block_body<
         Some(v) if SOURCE == FLAT => [v[0], v[1], v[2], v[3]],
         _ => [0.0; 4],
     };
-    let flat: u32 = bytemuck::cast(flat_rgba.map(to_unorm8));
+    let flat: u32 = bytemuck::cast(layout.swizzle(flat_rgba.map(to_unorm8)));
     let fog = if FOG { s.fog } else { None };
     let (fx0, fy0) = tri.offsets(bx, by);
     let z = BlockPlane::new(&tri.z, fx0, fy0);
@@ -436,12 +446,13 @@ fn fast_block_body<
                         blue[l] = f * blue[l] + (1.0 - f) * fog.color[2];
                     }
                 }
-                lanes::pack(
-                    &lanes::unorm8(&red),
-                    &lanes::unorm8(&green),
-                    &lanes::unorm8(&blue),
-                    &lanes::unorm8(&alpha),
-                )
+                let (red, green, blue) = (lanes::unorm8(&red), lanes::unorm8(&green), lanes::unorm8(&blue));
+                let alpha = lanes::unorm8(&alpha);
+                if layout.bgra {
+                    lanes::pack(&blue, &green, &red, &alpha)
+                } else {
+                    lanes::pack(&red, &green, &blue, &alpha)
+                }
             }
         };
         let (lower, upper) = color_rows.split_at_mut(2 * r + 1);

@@ -1,8 +1,10 @@
 //! Packing: framebuffer (or any bottom-up image) rows into client memory, as
 //! `glReadPixels` does (GL 2.1 §4.3.2).
 //!
-//! Sources are [`Image`]s: row-major, bottom row first, `width × height` values — RGBA8
-//! colour (`[r, g, b, a]`), fixed-point depth (`u32` in `0 ..= max`) or 8-bit stencil.
+//! Sources are [`Image`]s: `width × height` values, row-major, rows `stride` values
+//! apart, bottom row first unless `top_down` — RGBA8 colour (`[r, g, b, a]`, or
+//! `[b, g, r, a]` for a `bgra` image: a colour buffer in caller memory), fixed-point
+//! depth (`u32` in `0 ..= max`) or 8-bit stencil.
 //! A [`Packer`] is built once per command from the decoded format and type; it holds the
 //! per-command tables (an 8-bit colour component's conversion to the type, pre-shifted
 //! bit fields for packed types), so the per-pixel work is table look-ups and stores. The
@@ -28,12 +30,28 @@ use super::transfer::StencilTransfer;
 use super::{BitField, PixelFormat, PixelFormatType, PixelLayout, PixelType};
 use crate::pipeline::framebuffer::STENCIL_SHIFT;
 
-/// An image in memory: `width × height` values, row-major, bottom row first.
+/// An image in memory: `width × height` values, row-major, rows `stride` apart, bottom
+/// row first unless `top_down`; colours in B, G, R, A order if `bgra`.
 #[derive(Debug, Clone, Copy)]
 pub struct Image<'a, T> {
     pub pixels: &'a [T],
     pub width: usize,
     pub height: usize,
+    pub stride: usize,
+    pub top_down: bool,
+    pub bgra: bool,
+}
+
+impl<'a, T> Image<'a, T> {
+    /// `width × height` values, bottom row first, rows `width` apart.
+    pub fn packed(pixels: &'a [T], width: usize, height: usize) -> Self {
+        Image { pixels, width, height, stride: width, top_down: false, bgra: false }
+    }
+
+    /// Where row `y` (from the bottom) starts.
+    fn row_start(&self, y: usize) -> usize {
+        (if self.top_down { self.height - 1 - y } else { y }) * self.stride
+    }
 }
 
 /// What a pack reads from.
@@ -245,7 +263,11 @@ impl Packer {
         let count = (x1 - x0) as usize;
         for sy in y0..y1 {
             let j = (sy - y) as usize;
-            let start = sy as usize * width + x0 as usize;
+            let start = match source {
+                PackSource::Color(im) => im.row_start(sy as usize),
+                PackSource::Depth { image, .. } => image.row_start(sy as usize),
+                PackSource::Stencil(im) => im.row_start(sy as usize),
+            } + x0 as usize;
             let range = start..start + count;
             match (&self.kind, source) {
                 (Kind::IndexBits, PackSource::Stencil(im)) => {
@@ -281,10 +303,24 @@ fn pack_row(
 ) -> bool {
     match (kind, source) {
         (Kind::Color { picks, tables, floats }, PackSource::Color(im)) => {
+            let pack = |src: &[[u8; 4]], out: &mut [u8]| match transfer {
+                PackTransfer::Color(table) => pack_transferred_color(picks, *floats, table, src, out),
+                _ => pack_color(picks, tables, src, out),
+            };
             if let Some(src) = im.pixels.get(range) {
-                match transfer {
-                    PackTransfer::Color(table) => pack_transferred_color(picks, *floats, table, src, out),
-                    _ => pack_color(picks, tables, src, out),
+                if im.bgra {
+                    // Into R, G, B, A order a piece at a time, on the stack.
+                    const PIECE: usize = 64;
+                    let group = out.len() / src.len().max(1);
+                    for (src, out) in src.chunks(PIECE).zip(out.chunks_mut(PIECE * group)) {
+                        let mut rgba = [[0u8; 4]; PIECE];
+                        for (d, s) in rgba.iter_mut().zip(src) {
+                            *d = [s[2], s[1], s[0], s[3]];
+                        }
+                        pack(&rgba[..src.len()], out);
+                    }
+                } else {
+                    pack(src, out);
                 }
             }
         }
@@ -509,7 +545,7 @@ mod tests {
     fn packs_a_clipped_rectangle_and_leaves_the_rest() {
         // A 2×2 image; read a 3×3 rectangle from (-1, 0): column 0 and row 2 are outside.
         let pixels = [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [13, 14, 15, 16]];
-        let image = Image { pixels: &pixels, width: 2, height: 2 };
+        let image = Image::packed(&pixels, 2, 2);
         let (p, ft) = packer(PixelFormat::Red, PixelType::UnsignedByte);
         let modes = PixelStoreModes { alignment: 1, ..Default::default() };
         let layout = PixelLayout::new(ft, 3, 3, &modes).unwrap();
@@ -521,7 +557,7 @@ mod tests {
     #[test]
     fn packed_types_place_fields() {
         let pixels = [[0xFF, 0x80, 0x00, 0x40]];
-        let image = Image { pixels: &pixels, width: 1, height: 1 };
+        let image = Image::packed(&pixels, 1, 1);
         let modes = PixelStoreModes::default();
         let cases: [(PixelFormat, PackedType, u32); 4] = [
             (PixelFormat::Bgra, PackedType::UnsignedInt8888Rev, 0x40FF_8000),
@@ -546,7 +582,7 @@ mod tests {
     fn bitmaps_set_only_their_bits() {
         // Depth-stencil words: the depth bits are no part of the index.
         let stencil = [1u32, 0, 3, 2].map(|s| s << STENCIL_SHIFT | 0xFF_FFFF);
-        let image = Image { pixels: &stencil, width: 4, height: 1 };
+        let image = Image::packed(&stencil, 4, 1);
         let (p, ft) = packer(PixelFormat::StencilIndex, PixelType::Bitmap);
         let modes = PixelStoreModes { skip_pixels: 2, ..Default::default() };
         let layout = PixelLayout::new(ft, 4, 1, &modes).unwrap();
