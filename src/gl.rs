@@ -1185,3 +1185,256 @@ vertex_attrib_vectors! {
     vertex_attrib_normalized: VertexAttrib4Nbv(GLbyte), VertexAttrib4Nsv(GLshort), VertexAttrib4Niv(GLint),
         VertexAttrib4Nusv(GLushort), VertexAttrib4Nuiv(GLuint);
 }
+
+// ---- Textures (GL 2.1 §3.8, §6.1.3–§6.1.4) -------------------------------------------------
+
+commands! {
+    fn BindTexture(target: GLenum, texture: GLuint) = bind_texture;
+    fn IsTexture(texture: GLuint) -> GLboolean = is_texture;
+    fn ActiveTexture(texture: GLenum) = active_texture;
+    fn TexParameteri(target: GLenum, pname: GLenum, param: GLint) = tex_parameteri;
+    fn TexParameterf(target: GLenum, pname: GLenum, param: GLfloat) = tex_parameterf;
+    fn TexEnvi(target: GLenum, pname: GLenum, param: GLint) = tex_envi;
+    fn TexEnvf(target: GLenum, pname: GLenum, param: GLfloat) = tex_envf;
+}
+
+/// # Safety
+/// `textures` must be valid for `n` writes.
+pub unsafe fn GenTextures(n: GLsizei, textures: *mut GLuint) {
+    current(|gl| match unsafe { slice_mut(textures, count(n)) } {
+        Some(out) => gl.gen_textures(n, out),
+        None => null_pointer(gl, "glGenTextures", "textures"),
+    })
+}
+
+/// # Safety
+/// `textures` must be valid for `n` reads.
+pub unsafe fn DeleteTextures(n: GLsizei, textures: *const GLuint) {
+    current(|gl| match unsafe { slice(textures, count(n)) } {
+        Some(names) => gl.delete_textures(n, names),
+        None => null_pointer(gl, "glDeleteTextures", "textures"),
+    })
+}
+
+/// # Safety
+/// `textures` and `priorities` must be valid for `n` reads.
+pub unsafe fn PrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+    current(|gl| match unsafe { (slice(textures, count(n)), slice(priorities, count(n))) } {
+        (Some(names), Some(values)) => gl.prioritize_textures(n, names, values),
+        _ => null_pointer(gl, "glPrioritizeTextures", "textures or priorities"),
+    })
+}
+
+/// # Safety
+/// `textures` must be valid for `n` reads and `residences` for `n` writes.
+pub unsafe fn AreTexturesResident(
+    n: GLsizei,
+    textures: *const GLuint,
+    residences: *mut GLboolean,
+) -> GLboolean {
+    current(|gl| match unsafe { (slice(textures, count(n)), slice_mut(residences, count(n))) } {
+        (Some(names), Some(out)) => gl.are_textures_resident(n, names, out),
+        _ => {
+            null_pointer(gl, "glAreTexturesResident", "textures or residences");
+            0
+        }
+    })
+}
+
+/// `glTexImage1D`; with a pixel unpack buffer bound, `pixels` is an offset into it.
+///
+/// # Safety
+/// Without an unpack buffer, `pixels` must be null or valid for the reads the unpack
+/// modes imply.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn TexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    let size = [width, 1, 1];
+    // SAFETY: the caller's contract.
+    current(|gl| unsafe {
+        gl.tex_image_raw(1, target, level, internalformat, size, border, format, type_, pixels)
+    })
+}
+
+/// `glTexImage2D`; with a pixel unpack buffer bound, `pixels` is an offset into it.
+///
+/// # Safety
+/// As [`TexImage1D`].
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn TexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    let size = [width, height, 1];
+    // SAFETY: the caller's contract.
+    current(|gl| unsafe {
+        gl.tex_image_raw(2, target, level, internalformat, size, border, format, type_, pixels)
+    })
+}
+
+/// `glTexImage3D`; with a pixel unpack buffer bound, `pixels` is an offset into it.
+///
+/// # Safety
+/// As [`TexImage1D`].
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn TexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    let size = [width, height, depth];
+    // SAFETY: the caller's contract.
+    current(|gl| unsafe {
+        gl.tex_image_raw(3, target, level, internalformat, size, border, format, type_, pixels)
+    })
+}
+
+/// `glTexSubImage1D`.
+///
+/// # Safety
+/// As [`TexImage1D`].
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn TexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    let (offset, size) = ([xoffset, 0, 0], [width, 1, 1]);
+    // SAFETY: the caller's contract.
+    current(|gl| unsafe { gl.tex_sub_image_raw(1, target, level, offset, size, format, type_, pixels) })
+}
+
+/// `glTexSubImage2D`.
+///
+/// # Safety
+/// As [`TexImage1D`].
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn TexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    let (offset, size) = ([xoffset, yoffset, 0], [width, height, 1]);
+    // SAFETY: the caller's contract.
+    current(|gl| unsafe { gl.tex_sub_image_raw(2, target, level, offset, size, format, type_, pixels) })
+}
+
+/// `glTexSubImage3D`.
+///
+/// # Safety
+/// As [`TexImage1D`].
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn TexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    let (offset, size) = ([xoffset, yoffset, zoffset], [width, height, depth]);
+    // SAFETY: the caller's contract.
+    current(|gl| unsafe { gl.tex_sub_image_raw(3, target, level, offset, size, format, type_, pixels) })
+}
+
+/// `glGetTexImage`; with a pixel pack buffer bound, `pixels` is an offset into it.
+///
+/// # Safety
+/// Without a pack buffer, `pixels` must be null or valid for the writes the pack modes
+/// imply for the level's image.
+pub unsafe fn GetTexImage(target: GLenum, level: GLint, format: GLenum, type_: GLenum, pixels: *mut c_void) {
+    // SAFETY: the caller's contract.
+    current(|gl| unsafe { gl.get_tex_image_raw(target, level, format, type_, pixels) })
+}
+
+/// The `glTexParameter*v`, `glTexEnv*v` setters and their getters: `params` holds as
+/// many values as `pname` has (four for the colours, else one).
+macro_rules! texture_vectors {
+    ($($name:ident($ty:ty) = $method:ident, $len:ident, $call:literal, $($mutability:ident)?;)*) => {$(
+        #[doc = concat!("`", $call, "` on the current context.")]
+        ///
+        /// # Safety
+        /// `params` must be null or valid for as many reads (writes, for a getter) as
+        /// `pname` has values.
+        pub unsafe fn $name(target: GLenum, pname: GLenum, params: texture_vectors!(@ptr $ty $(, $mutability)?)) {
+            current(|gl| match unsafe { texture_vectors!(@slice params, crate::Gl::$len(pname) $(, $mutability)?) } {
+                Some(values) => gl.$method(target, pname, values),
+                None => null_pointer(gl, $call, "params"),
+            })
+        }
+    )*};
+    (@ptr $ty:ty) => { *const $ty };
+    (@ptr $ty:ty, mut) => { *mut $ty };
+    (@slice $p:ident, $n:expr) => { slice($p, $n) };
+    (@slice $p:ident, $n:expr, mut) => { slice_mut($p, $n) };
+}
+
+texture_vectors! {
+    TexParameteriv(GLint) = tex_parameteriv, tex_parameter_len, "glTexParameteriv", ;
+    TexParameterfv(GLfloat) = tex_parameterfv, tex_parameter_len, "glTexParameterfv", ;
+    GetTexParameteriv(GLint) = get_tex_parameteriv, tex_parameter_len, "glGetTexParameteriv", mut;
+    GetTexParameterfv(GLfloat) = get_tex_parameterfv, tex_parameter_len, "glGetTexParameterfv", mut;
+    TexEnviv(GLint) = tex_enviv, tex_env_len, "glTexEnviv", ;
+    TexEnvfv(GLfloat) = tex_envfv, tex_env_len, "glTexEnvfv", ;
+    GetTexEnviv(GLint) = get_tex_enviv, tex_env_len, "glGetTexEnviv", mut;
+    GetTexEnvfv(GLfloat) = get_tex_envfv, tex_env_len, "glGetTexEnvfv", mut;
+}
+
+/// `glGetTexLevelParameteriv` on the current context.
+///
+/// # Safety
+/// `params` must be null or valid for one write.
+pub unsafe fn GetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
+    current(|gl| match unsafe { slice_mut(params, 1) } {
+        Some(out) => gl.get_tex_level_parameteriv(target, level, pname, out),
+        None => null_pointer(gl, "glGetTexLevelParameteriv", "params"),
+    })
+}
+
+/// `glGetTexLevelParameterfv` on the current context.
+///
+/// # Safety
+/// `params` must be null or valid for one write.
+pub unsafe fn GetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
+    current(|gl| match unsafe { slice_mut(params, 1) } {
+        Some(out) => gl.get_tex_level_parameterfv(target, level, pname, out),
+        None => null_pointer(gl, "glGetTexLevelParameterfv", "params"),
+    })
+}

@@ -204,7 +204,15 @@ fn busy_scene(gl: &mut minigl::Gl) -> Vec<u8> {
     gl.draw_pixels(20, 15, gl::RGBA, gl::UNSIGNED_BYTE, &pixels);
     gl.color4f(0.0, 1.0, 1.0, 1.0);
     gl.window_pos3f(3.0, 90.0, 0.0);
-    gl.bitmap(16, 4, 0.0, 0.0, 0.0, 0.0, &[0xF0, 0x0F, 0, 0, 0xAA, 0x55, 0, 0, 0xFF, 0x00, 0, 0, 0x3C, 0xC3, 0, 0]);
+    gl.bitmap(
+        16,
+        4,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        &[0xF0, 0x0F, 0, 0, 0xAA, 0x55, 0, 0, 0xFF, 0x00, 0, 0, 0x3C, 0xC3, 0, 0],
+    );
     gl.window_pos3f(90.0, 3.0, 0.0);
     gl.copy_pixels(10, 60, 45, 33, gl::COLOR);
     // Accumulation: load, scaled add of the colour, back through a colour mask.

@@ -469,6 +469,36 @@ exports! {
     fn glVertexAttrib4Nuiv(index: GLuint, v: *const GLuint) => gl::VertexAttrib4Nuiv;
     fn glVertexAttrib4Nub(index: GLuint, x: GLubyte, y: GLubyte, z: GLubyte, w: GLubyte) => gl::VertexAttrib4Nub;
 
+    // Textures (GL 2.1 §3.8, §6.1.3–§6.1.4).
+    fn glGenTextures(n: GLsizei, textures: *mut GLuint) => gl::GenTextures;
+    fn glDeleteTextures(n: GLsizei, textures: *const GLuint) => gl::DeleteTextures;
+    fn glBindTexture(target: GLenum, texture: GLuint) => gl::BindTexture;
+    fn glIsTexture(texture: GLuint) -> GLboolean => gl::IsTexture;
+    fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) => gl::PrioritizeTextures;
+    fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean => gl::AreTexturesResident;
+    fn glActiveTexture(texture: GLenum) => gl::ActiveTexture;
+    fn glTexImage1D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const c_void) => gl::TexImage1D;
+    fn glTexImage2D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const c_void) => gl::TexImage2D;
+    fn glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const c_void) => gl::TexImage3D;
+    fn glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) => gl::TexSubImage1D;
+    fn glTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) => gl::TexSubImage2D;
+    fn glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) => gl::TexSubImage3D;
+    fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, type_: GLenum, pixels: *mut c_void) => gl::GetTexImage;
+    fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) => gl::TexParameteri;
+    fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) => gl::TexParameterf;
+    fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) => gl::TexParameteriv;
+    fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) => gl::TexParameterfv;
+    fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) => gl::GetTexParameteriv;
+    fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) => gl::GetTexParameterfv;
+    fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) => gl::GetTexLevelParameteriv;
+    fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) => gl::GetTexLevelParameterfv;
+    fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) => gl::TexEnvi;
+    fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) => gl::TexEnvf;
+    fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) => gl::TexEnviv;
+    fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) => gl::TexEnvfv;
+    fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) => gl::GetTexEnviv;
+    fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) => gl::GetTexEnvfv;
+
     // Vertex array objects (GL 3.0 §2.10, ARB_vertex_array_object).
     fn glGenVertexArrays(n: GLsizei, arrays: *mut GLuint) => gl::GenVertexArrays;
     fn glDeleteVertexArrays(n: GLsizei, arrays: *const GLuint) => gl::DeleteVertexArrays;

@@ -29,6 +29,7 @@ mod pixels;
 mod polygon_raster;
 mod raster_pos;
 mod readpixels;
+pub mod texture;
 
 pub use get::{StateValue, ValueKind};
 

@@ -34,7 +34,7 @@ pub enum UnpackSource<'a> {
     Buffer(usize),
 }
 
-fn format_type(call: &'static str, format: GLenum, type_: GLenum) -> GlResult<PixelFormatType> {
+pub(super) fn format_type(call: &'static str, format: GLenum, type_: GLenum) -> GlResult<PixelFormatType> {
     let f = PixelFormat::try_from(format).map_err(|e| GlError::invalid_enum(call, "format", e))?;
     let ty = PixelType::try_from(type_).map_err(|e| GlError::invalid_enum(call, "type", e))?;
     PixelFormatType::new(f, ty).map_err(|m| match m {
@@ -53,7 +53,7 @@ fn layout(call: &'static str, ft: PixelFormatType, w: GLsizei, h: GLsizei, gl: &
 impl Gl {
     /// Runs `f` on the `extent` bytes of `source` (§4.3.5 for buffers: not mapped, inside
     /// the store; client memory must hold the extent).
-    fn with_unpacked<R>(
+    pub(super) fn with_unpacked<R>(
         &mut self,
         call: &'static str,
         source: UnpackSource<'_>,

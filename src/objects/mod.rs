@@ -9,6 +9,7 @@
 
 pub mod buffer;
 pub mod name_table;
+pub mod texture;
 
 pub use name_table::NameTable;
 
@@ -18,6 +19,7 @@ use std::sync::{Mutex, MutexGuard};
 #[derive(Debug, Default)]
 pub struct ShareGroup {
     pub buffers: Mutex<NameTable<buffer::Buffer>>,
+    pub textures: Mutex<NameTable<texture::Texture>>,
 }
 
 /// Locks a mutex, recovering the data if a panic poisoned it: every command validates

@@ -18,6 +18,7 @@ pub mod line_point;
 pub mod pixel_transfer;
 pub mod polygon;
 pub mod raster_pos;
+pub mod texture;
 pub mod transform;
 
 pub use current::CurrentState;
@@ -348,6 +349,8 @@ pub struct GlState {
     pub client_active_texture: usize,
     /// `glActiveTexture`'s unit, an index below `MAX_TEXTURE_UNITS`.
     pub active_texture: usize,
+    /// Texture bindings and environments per unit, and the default textures.
+    pub textures: texture::TextureState,
     pub attrib_stack: Vec<attrib::SavedAttrib>,
     pub client_attrib_stack: Vec<attrib::SavedClientAttrib>,
 }
@@ -392,6 +395,7 @@ impl GlState {
             vertex_array_objects: Default::default(),
             client_active_texture: 0,
             active_texture: 0,
+            textures: Default::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
         }
