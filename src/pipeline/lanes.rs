@@ -76,6 +76,20 @@ pub fn pack(r: &U32s, g: &U32s, b: &U32s, a: &U32s) -> U32s {
     out
 }
 
+/// Packs 8-bit channels into pixel words with channel c at bit `shifts[c]`: a
+/// buffer's own byte order ([`CHANNEL_SHIFT`] for R, G, B, A bytes; red and blue
+/// exchanged for B, G, R, A). The shifts are the same in every lane, which SSE2 and
+/// AVX2 shift by without a per-lane count.
+#[inline(always)]
+pub fn pack_at(shifts: [u32; 4], r: &U32s, g: &U32s, b: &U32s, a: &U32s) -> U32s {
+    let [sr, sg, sb, sa] = shifts;
+    let mut out = [0u32; LANES];
+    for l in 0..LANES {
+        out[l] = r[l] << sr | g[l] << sg | b[l] << sb | a[l] << sa;
+    }
+    out
+}
+
 /// Blending with `GL_SRC_ALPHA`, `GL_ONE_MINUS_SRC_ALPHA` and `GL_FUNC_ADD` on every
 /// channel (GL 2.1 §4.1.8) of packed pixels, in exact integer arithmetic:
 /// round((s·a + d·(255 − a)) / 255). The general path's float blend rounds to the same

@@ -255,17 +255,23 @@ unsafe fn fast_block_avx2<
     fast_block_body::<SOURCE, DEPTH, WRITE, BLEND, FOG>(t, s, tri, bx, by, mask)
 }
 
-/// A block's rows, each exactly eight elements (no bounds checks in the loops), from
-/// element `start` of a buffer of `width`-element rows that holds them all.
+/// A block's eight rows of eight elements each (no bounds checks in the loops): row
+/// `i` at element `start + i · step` of `buf` (a negative step: rows running down in
+/// memory), or `None` unless all of them lie in `buf`.
 #[inline(always)]
-fn block_rows<T>(buf: &mut [T], start: usize, width: usize) -> Option<[&mut [T; BLOCK]; BLOCK]> {
-    let mut rows = buf.get_mut(start..)?.chunks_mut(width);
-    let mut out: [Option<&mut [T; BLOCK]>; BLOCK] = Default::default();
-    for slot in &mut out {
-        *slot = rows.next().and_then(|r| r.get_mut(..BLOCK)).and_then(|r| r.try_into().ok());
+fn block_rows<T>(buf: &mut [T], start: usize, step: isize) -> Option<[&mut [T; BLOCK]; BLOCK]> {
+    let last = (start as isize).checked_add(step.checked_mul(BLOCK as isize - 1)?)?;
+    let (lowest, highest) = (last.min(start as isize), last.max(start as isize));
+    // Rows at least a block apart never overlap.
+    if lowest < 0 || highest as usize + BLOCK > buf.len() || step.unsigned_abs() < BLOCK {
+        return None;
     }
-    let [r0, r1, r2, r3, r4, r5, r6, r7] = out;
-    Some([r0?, r1?, r2?, r3?, r4?, r5?, r6?, r7?])
+    let base = buf.as_mut_ptr();
+    Some(std::array::from_fn(|i| {
+        // SAFETY: rows `start + i·step .. + BLOCK` lie in `buf` (checked above) and are
+        // disjoint (|step| ≥ BLOCK), so these are non-overlapping borrows of `buf`.
+        unsafe { &mut *base.offset(start as isize + i as isize * step).cast::<[T; BLOCK]>() }
+    }))
 }
 
 /// A span's lanes from its lower and upper row.
@@ -320,8 +326,11 @@ fn fast_block_body<
     // green and blue alike and alpha stays in the last byte).
     let layout = color.layout;
     let keep = layout.swizzle_word(s.keep_mask);
-    // The block's lowest row in memory: its top row when rows run top-down.
-    let lowest = |r: usize| color.row_start(if layout.top_down { r + BLOCK - 1 } else { r });
+    let [r_shift, g_shift, b_shift, a_shift] = lanes::CHANNEL_SHIFT;
+    let shifts = if layout.bgra { [b_shift, g_shift, r_shift, a_shift] } else { lanes::CHANNEL_SHIFT };
+    // Window row r + 1 is a stride above row r in memory, or below when rows run
+    // top-down.
+    let color_step = if layout.top_down { -(layout.stride as isize) } else { layout.stride as isize };
     // Depth in the low bits of depth-stencil words (`max` masks them); a write keeps
     // the stencil byte above.
     let depth = depth_stencil.as_mut().filter(|d| DEPTH && d.has_depth());
@@ -342,20 +351,16 @@ fn fast_block_body<
     // reaches it: start loading its rows. A block's rows are far apart in memory, too
     // short for the hardware to see a stream. (A small triangle seldom reaches it.)
     if tri.rect.y1 > by + BLOCK && row + 2 * BLOCK <= color.rows {
-        prefetch_rows(color.pixels, lowest(row + BLOCK) + bx, layout.stride);
+        prefetch_rows(color.pixels, color.row_start(row + BLOCK) + bx, color_step);
         if let Some(d) = &depth {
-            prefetch_rows(d.words, block_start + BLOCK * width, width);
+            prefetch_rows(d.words, block_start + BLOCK * width, width as isize);
         }
     }
-    let color_start = lowest(row) + bx;
-    let Some(mut color_rows) = block_rows(color.pixels, color_start, layout.stride) else {
+    let Some(mut color_rows) = block_rows(color.pixels, color.row_start(row) + bx, color_step) else {
         return general_block(t, s, tri, bx, by, mask);
     };
-    if layout.top_down {
-        color_rows.reverse();
-    }
     let mut depth_rows = match depth {
-        Some(d) => match block_rows(d.words, block_start, width) {
+        Some(d) => match block_rows(d.words, block_start, width as isize) {
             Some(rows) => Some((d.max, rows)),
             None => return general_block(t, s, tri, bx, by, mask),
         },
@@ -446,13 +451,13 @@ fn fast_block_body<
                         blue[l] = f * blue[l] + (1.0 - f) * fog.color[2];
                     }
                 }
-                let (red, green, blue) = (lanes::unorm8(&red), lanes::unorm8(&green), lanes::unorm8(&blue));
-                let alpha = lanes::unorm8(&alpha);
-                if layout.bgra {
-                    lanes::pack(&blue, &green, &red, &alpha)
-                } else {
-                    lanes::pack(&red, &green, &blue, &alpha)
-                }
+                lanes::pack_at(
+                    shifts,
+                    &lanes::unorm8(&red),
+                    &lanes::unorm8(&green),
+                    &lanes::unorm8(&blue),
+                    &lanes::unorm8(&alpha),
+                )
             }
         };
         let (lower, upper) = color_rows.split_at_mut(2 * r + 1);
@@ -478,19 +483,20 @@ fn fast_block_body<
     }
 }
 
-/// Asks the cache for the rows of the block starting at element `start` of `buf` (a
-/// hint: nothing is read, and addresses past the buffer are never dereferenced).
+/// Asks the cache for the rows of the block whose first row starts at element `start`
+/// of `buf`, row i at `start + i · step` (a hint: nothing is read, and addresses past
+/// the buffer are never dereferenced).
 #[inline(always)]
-fn prefetch_rows<T>(buf: &[T], start: usize, width: usize) {
+fn prefetch_rows<T>(buf: &[T], start: usize, step: isize) {
     #[cfg(target_arch = "x86_64")]
     for row in 0..BLOCK {
         use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        let at = buf.as_ptr().wrapping_add(start + row * width);
+        let at = buf.as_ptr().wrapping_add(start).wrapping_offset(row as isize * step);
         // SAFETY: a prefetch is a hint that never faults, whatever the address.
         unsafe { _mm_prefetch::<_MM_HINT_T0>(at as *const i8) };
     }
     #[cfg(not(target_arch = "x86_64"))]
-    let _ = (buf, start, width);
+    let _ = (buf, start, step);
 }
 
 #[cfg(test)]
