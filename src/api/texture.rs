@@ -296,10 +296,15 @@ impl Gl {
             return Err(GlError::invalid_operation(call, "not allowed between glBegin and glEnd"));
         }
         let at = image_target(target, dims).ok_or_else(|| GlError::invalid_enum(call, "target", target))?;
-        // Format and type enums first (INVALID_ENUM), as Mesa checks them.
+        // Format and type enums first (INVALID_ENUM), as Mesa checks them; stencil
+        // indices fit no texture format (GL_INVALID_OPERATION, as Mesa reports a
+        // format that does not match the internal format).
         let ft = format_type(call, format, type_)?;
-        if matches!(ft.format, PixelFormat::StencilIndex) || ft.ty == PixelType::Bitmap {
-            return Err(GlError::invalid_enum(call, "format", format));
+        if ft.ty == PixelType::Bitmap {
+            return Err(GlError::invalid_enum(call, "type", type_));
+        }
+        if ft.format == PixelFormat::StencilIndex {
+            return Err(GlError::invalid_operation(call, "stencil indices are no texture data"));
         }
         let max = max_size(at.target);
         let max_level = max.trailing_zeros() as i64;
@@ -686,8 +691,11 @@ impl Gl {
                 .filter(|at| !at.proxy)
                 .ok_or_else(|| GlError::invalid_enum(call, "target", target))?;
             let ft = format_type(call, format, type_)?;
-            if matches!(ft.format, PixelFormat::StencilIndex) || ft.ty == PixelType::Bitmap {
-                return Err(GlError::invalid_enum(call, "format", format));
+            if ft.ty == PixelType::Bitmap {
+                return Err(GlError::invalid_enum(call, "type", type_));
+            }
+            if ft.format == PixelFormat::StencilIndex {
+                return Err(GlError::invalid_operation(call, "stencil indices are no texture data"));
             }
             let max_level = max_size(at.target).trailing_zeros() as i64;
             if level < 0 || level as i64 > max_level {
@@ -1068,8 +1076,8 @@ impl Gl {
 
     /// `glGetTexImage` (§6.1.4) into `out`: the level's texels as R, G, B, A by table
     /// 6.1 (a luminance texel's L as R, an intensity's I as R, the missing colour
-    /// components 0 and alpha 1), packed as `glReadPixels` packs under the pack modes,
-    /// with no pixel transfer; for 3D, images `PACK_IMAGE_HEIGHT` rows apart. `out`
+    /// components 0 and alpha 1), packed as `glReadPixels` packs under the pack modes
+    /// except that luminance is R (not the sum of R, G and B), with no pixel transfer; for 3D, images `PACK_IMAGE_HEIGHT` rows apart. `out`
     /// shorter than the pack extent is `GL_INVALID_OPERATION`, nothing written.
     pub fn get_tex_image(
         &mut self,
@@ -1130,7 +1138,13 @@ impl Gl {
                 let source = match &image.texels {
                     Texels::Color(t) => {
                         colors.clear();
-                        colors.extend(t[texels].iter().map(|&c| table_6_1(image.base, c)));
+                        // Luminance is returned as R alone (Mesa's reading of §6.1.4;
+                        // glReadPixels would sum R, G and B).
+                        let lum = matches!(ft.format, PixelFormat::Luminance | PixelFormat::LuminanceAlpha);
+                        colors.extend(t[texels].iter().map(|&c| {
+                            let [r, g, b, a] = table_6_1(image.base, c);
+                            if lum { [r, 0, 0, a] } else { [r, g, b, a] }
+                        }));
                         PackSource::Color(Image::packed(&colors, w, h))
                     }
                     Texels::Depth(t) => {
