@@ -16,6 +16,11 @@ use crate::error::GlError;
 use crate::types::*;
 use std::ffi::c_void;
 
+mod evaluators;
+mod feedback;
+pub use evaluators::*;
+pub use feedback::*;
+
 /// The GL scalar types, as `gl::types::GLenum` etc.
 pub mod types {
     pub use crate::types::*;

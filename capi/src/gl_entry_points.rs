@@ -469,6 +469,41 @@ exports! {
     fn glVertexAttrib4Nuiv(index: GLuint, v: *const GLuint) => gl::VertexAttrib4Nuiv;
     fn glVertexAttrib4Nub(index: GLuint, x: GLubyte, y: GLubyte, z: GLubyte, w: GLubyte) => gl::VertexAttrib4Nub;
 
+    // Evaluators (§5.1).
+    fn glMap1f(target: GLenum, u1: GLfloat, u2: GLfloat, stride: GLint, order: GLint, points: *const GLfloat) => gl::Map1f;
+    fn glMap1d(target: GLenum, u1: GLdouble, u2: GLdouble, stride: GLint, order: GLint, points: *const GLdouble) => gl::Map1d;
+    fn glMap2f(target: GLenum, u1: GLfloat, u2: GLfloat, ustride: GLint, uorder: GLint, v1: GLfloat, v2: GLfloat, vstride: GLint, vorder: GLint, points: *const GLfloat) => gl::Map2f;
+    fn glMap2d(target: GLenum, u1: GLdouble, u2: GLdouble, ustride: GLint, uorder: GLint, v1: GLdouble, v2: GLdouble, vstride: GLint, vorder: GLint, points: *const GLdouble) => gl::Map2d;
+    fn glGetMapfv(target: GLenum, query: GLenum, v: *mut GLfloat) => gl::GetMapfv;
+    fn glGetMapdv(target: GLenum, query: GLenum, v: *mut GLdouble) => gl::GetMapdv;
+    fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint) => gl::GetMapiv;
+    fn glEvalCoord1f(u: GLfloat) => gl::EvalCoord1f;
+    fn glEvalCoord1d(u: GLdouble) => gl::EvalCoord1d;
+    fn glEvalCoord1fv(u: *const GLfloat) => gl::EvalCoord1fv;
+    fn glEvalCoord1dv(u: *const GLdouble) => gl::EvalCoord1dv;
+    fn glEvalCoord2f(u: GLfloat, v: GLfloat) => gl::EvalCoord2f;
+    fn glEvalCoord2d(u: GLdouble, v: GLdouble) => gl::EvalCoord2d;
+    fn glEvalCoord2fv(u: *const GLfloat) => gl::EvalCoord2fv;
+    fn glEvalCoord2dv(u: *const GLdouble) => gl::EvalCoord2dv;
+    fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) => gl::MapGrid1f;
+    fn glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) => gl::MapGrid1d;
+    fn glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) => gl::MapGrid2f;
+    fn glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, v1: GLdouble, v2: GLdouble) => gl::MapGrid2d;
+    fn glEvalPoint1(i: GLint) => gl::EvalPoint1;
+    fn glEvalPoint2(i: GLint, j: GLint) => gl::EvalPoint2;
+    fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) => gl::EvalMesh1;
+    fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) => gl::EvalMesh2;
+
+    // Selection and feedback (§5.2-§5.3).
+    fn glRenderMode(mode: GLenum) -> GLint => gl::RenderMode;
+    fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) => gl::SelectBuffer;
+    fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) => gl::FeedbackBuffer;
+    fn glPassThrough(token: GLfloat) => gl::PassThrough;
+    fn glInitNames() => gl::InitNames;
+    fn glPushName(name: GLuint) => gl::PushName;
+    fn glPopName() => gl::PopName;
+    fn glLoadName(name: GLuint) => gl::LoadName;
+
     // Vertex array objects (GL 3.0 §2.10, ARB_vertex_array_object).
     fn glGenVertexArrays(n: GLsizei, arrays: *mut GLuint) => gl::GenVertexArrays;
     fn glDeleteVertexArrays(n: GLsizei, arrays: *const GLuint) => gl::DeleteVertexArrays;

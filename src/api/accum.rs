@@ -32,6 +32,9 @@ impl Gl {
             let e = GlError::invalid_operation("glAccum", "the framebuffer has no accumulation buffer");
             return self.errors.record(e);
         }
+        if !self.renders() {
+            return;
+        }
         self.flush_rendering();
         let (front, back) = self.draw_targets();
         let targets =

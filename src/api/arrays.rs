@@ -389,7 +389,7 @@ impl Gl {
     }
 
     /// `glGetPointerv` (§6.1.11): an array's pointer as given (an offset for arrays in
-    /// buffers); the feedback and selection buffers are not implemented and read null.
+    /// buffers), or the feedback or selection buffer (`feedback.rs`).
     /// `None` after an error.
     pub fn get_pointerv(&mut self, pname: GLenum) -> Option<usize> {
         const CALL: &str = "glGetPointerv";
@@ -406,7 +406,7 @@ impl Gl {
             gl::FOG_COORD_ARRAY_POINTER => Ok(a.fog_coord.pointer),
             gl::EDGE_FLAG_ARRAY_POINTER => Ok(a.edge_flag.pointer),
             gl::TEXTURE_COORD_ARRAY_POINTER => Ok(a.texcoords[self.state.client_active_texture].pointer),
-            gl::FEEDBACK_BUFFER_POINTER | gl::SELECTION_BUFFER_POINTER => Ok(0),
+            p if let Some(ptr) = self.feedback_pointer(p) => Ok(ptr),
             other => Err(GlError::invalid_enum(CALL, "pname", other)),
         };
         self.record(r.map(Some))

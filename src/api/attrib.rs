@@ -43,6 +43,7 @@ impl Gl {
             point: has(gl::POINT_BIT).then_some(s.point),
             polygon: has(gl::POLYGON_BIT).then_some(s.polygon),
             polygon_stipple: has(gl::POLYGON_STIPPLE_BIT).then_some(s.polygon_stipple),
+            eval_grids: has(gl::EVAL_BIT).then_some(s.eval.grids),
         };
         self.state.attrib_stack.push(saved);
     }
@@ -108,6 +109,9 @@ impl Gl {
         }
         if let Some(v) = saved.polygon_stipple {
             s.polygon_stipple = v;
+        }
+        if let Some(v) = saved.eval_grids {
+            s.eval.grids = v;
         }
     }
 

@@ -4,10 +4,12 @@
 //! pipeline runs on it. Nothing below this file sees a `GLenum`.
 
 use super::Gl;
+use super::feedback::ModeSink;
 use crate::pipeline::assembly::PrimitiveMode;
 use crate::pipeline::backend::{Immediate, RasterBackend};
 use crate::pipeline::clip::ClipPlanes;
 use crate::pipeline::draw::{self, DrawState};
+use crate::pipeline::feedback;
 use crate::pipeline::fragment::FragmentState;
 use crate::pipeline::phong::PhongShading;
 use crate::pipeline::vertex::{FixedFunctionVertex, NormalScaling, slot};
@@ -119,6 +121,9 @@ impl Gl {
     /// Draws the immediate-mode batch, or the batch an array draw fetched
     /// (`array_draw.rs`).
     pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, batch: Batch) {
+        if !self.renders() {
+            return self.feedback_batch(mode, batch);
+        }
         let state = self.draw_state(mode);
         if !state.has_effect() {
             return;
@@ -146,5 +151,30 @@ impl Gl {
                 &mut self.bins.record(&mut self.fb, &raster),
             ),
         }
+    }
+
+    /// A draw in `GL_SELECT` or `GL_FEEDBACK` mode (§5.2–§5.3): the geometry stages
+    /// only, ending in the mode's sink (`pipeline::feedback`); nothing is rasterized.
+    fn feedback_batch(&mut self, mode: PrimitiveMode, batch: Batch) {
+        let mut state = self.draw_state(mode);
+        // Feedback reports texture unit 0's coordinates, which the vertex stage then
+        // writes.
+        state.vertex.texture_units_used = state.vertex.texture_units_used.max(1);
+        state.varying_count = state.varying_count.max(slot::TEXCOORD0 + 4);
+        let mut scratch = std::mem::take(&mut self.feedback_scratch);
+        let (vertices, elements) = match batch {
+            Batch::Immediate => (&self.immediate_vertices, None),
+            Batch::Arrays => (&self.array_vertices, None),
+            Batch::ArrayElements => (&self.array_vertices, Some(self.array_scratch.elements())),
+        };
+        let r = &mut self.render;
+        match r.sink() {
+            Some(ModeSink::Feedback(mut w)) => {
+                feedback::run(&state, vertices, elements, &mut scratch, &mut w)
+            }
+            Some(ModeSink::Select(mut w)) => feedback::run(&state, vertices, elements, &mut scratch, &mut w),
+            None => {}
+        }
+        self.feedback_scratch = scratch;
     }
 }

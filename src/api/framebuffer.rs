@@ -220,6 +220,10 @@ impl Gl {
             );
             return self.errors.record(e);
         }
+        // §5.2–§5.3: nothing is drawn in selection and feedback modes.
+        if !self.renders() {
+            return;
+        }
         let (front, back) = self.draw_targets();
         let color = (mask & gl::COLOR_BUFFER_BIT != 0 && (front || back)).then(|| ColorClear {
             value: self.state.color.clear_color.map(to_unorm8),

@@ -271,6 +271,8 @@ impl Gl {
             p if let Some(v) = self.query_raster_pos(p) => v,
             p if let Some(v) = self.query_pixel_rect(p) => v,
             p if let Some(v) = self.query_pixel_map(p) => v,
+            p if let Some(v) = self.query_evaluators(p) => v,
+            p if let Some(v) = self.query_feedback(p) => v,
             p => match (PixelStoreParam::decode(p), self.capability(p)) {
                 (Some((PixelDirection::Pack, param)), _) => pixel_store_value(&s.pixel_store.pack, param),
                 (Some((PixelDirection::Unpack, param)), _) => pixel_store_value(&s.pixel_store.unpack, param),

@@ -14,6 +14,8 @@ mod attrib;
 mod buffer;
 mod draw;
 mod enable;
+pub(crate) mod evaluators;
+mod feedback;
 mod fog;
 mod fragment_ops;
 mod framebuffer;
@@ -71,6 +73,9 @@ pub struct Gl {
     pub(crate) bins: Bins,
     /// Rows unpacked or copied by `glDrawPixels` / `glCopyPixels`; kept for its capacity.
     pub(crate) pixel_scratch: crate::pipeline::pixel_rect::Scratch,
+    /// `glRenderMode` and the selection and feedback buffers (`feedback.rs`).
+    pub(crate) render: feedback::RenderModeState,
+    pub(crate) feedback_scratch: crate::pipeline::feedback::Scratch,
 }
 
 impl Gl {
@@ -98,6 +103,8 @@ impl Gl {
             raster_backend,
             bins: Bins::with_threads(render_threads),
             pixel_scratch: Default::default(),
+            render: Default::default(),
+            feedback_scratch: Default::default(),
         }
     }
 

@@ -13,6 +13,7 @@
 //! scale, bias or `MAP_COLOR` (those steps precede the index lookup). The pixel maps
 //! are set in `pixel_map`.
 
+use super::feedback::PixelToken;
 use super::{Gl, StateValue};
 use crate::enums as gl;
 use crate::error::{GlError, GlResult, non_negative_size};
@@ -264,7 +265,8 @@ impl Gl {
                 // error below an integer lands on it.
                 let x0 = (r[0] as f64 - xorig as f64 + 1e-4).floor() as i64;
                 let y0 = (r[1] as f64 - yorig as f64 + 1e-4).floor() as i64;
-                if !state.bounds.is_empty() && layout.extent() > 0 {
+                let renders = gl.pixel_rect_renders(PixelToken::Bitmap);
+                if renders && !state.bounds.is_empty() && layout.extent() > 0 {
                     gl.finish_rendering();
                     pixel_rect::bitmap(
                         &mut gl.fb,
@@ -374,7 +376,7 @@ impl Gl {
                 return Ok(());
             }
             self.with_unpacked(CALL, source, layout.extent(), |gl, bytes| {
-                if layout.extent() > 0 {
+                if gl.pixel_rect_renders(PixelToken::DrawPixels) && layout.extent() > 0 {
                     gl.execute_draw_pixels(ft, &layout, bytes)
                 }
             })
@@ -511,6 +513,10 @@ impl Gl {
                 other => return Err(GlError::invalid_enum(CALL, "type", other)),
             };
             if !self.state.current.raster.valid {
+                return Ok(());
+            }
+            // §5.3: feedback reports a copy of any nonempty size, even from outside.
+            if width == 0 || height == 0 || !self.pixel_rect_renders(PixelToken::CopyPixels) {
                 return Ok(());
             }
             // The source rectangle inside the window, and the destination moved with it.

@@ -85,6 +85,7 @@ impl Gl {
             index: c.index,
             texcoords,
         };
+        self.raster_pos_hit();
     }
 
     /// `glWindowPos3f` (GL 1.4, §2.13): x and y as given, z_w = n + clamp(z, 0, 1)·(f − n).
@@ -106,6 +107,7 @@ impl Gl {
             index: c.index,
             texcoords: c.texcoords,
         };
+        self.raster_pos_hit();
     }
 
     /// The value of `pname` if it names raster position state.

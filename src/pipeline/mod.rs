@@ -9,7 +9,9 @@
 //! Triangles' blocks go to the fragment core (`quad`, in lanes of `lanes`), which runs
 //! a fast loop specialised for the draw or the general one; the general loop, lines and
 //! points go fragment by fragment through the fragment stage (`fragment`) and the
-//! per-fragment operations (`fragment_ops`).
+//! per-fragment operations (`fragment_ops`). In the feedback and selection render
+//! modes a draw runs `feedback::run` instead of `draw::run`: the same geometry stages,
+//! ending in a sink that records primitives rather than a rasterizer.
 
 pub mod accum;
 pub mod assembly;
@@ -18,6 +20,7 @@ pub mod bins;
 pub mod clear;
 pub mod clip;
 pub mod draw;
+pub mod feedback;
 pub mod fragment;
 pub mod fragment_ops;
 pub mod framebuffer;

@@ -40,6 +40,8 @@ pub struct SavedAttrib {
     pub point: Option<super::line_point::PointState>,
     pub polygon: Option<super::polygon::PolygonState>,
     pub polygon_stipple: Option<super::polygon::PolygonStipple>,
+    /// `GL_EVAL_BIT`: the map grids (the enables travel with `enables`).
+    pub eval_grids: Option<super::evaluators::MapGrids>,
 }
 
 /// One `glPushClientAttrib` entry.

@@ -11,6 +11,7 @@ pub mod arrays;
 pub mod attrib;
 pub mod current;
 pub mod enable;
+pub mod evaluators;
 pub mod fog;
 pub mod fragment;
 pub mod lighting;
@@ -328,6 +329,8 @@ pub struct GlState {
     pub lighting: LightingState,
     /// `GL_FOG_BIT`, besides its enables (GL 2.1 §3.10).
     pub fog: fog::FogState,
+    /// The evaluator maps and grids (GL 2.1 §5.1); the grids are `GL_EVAL_BIT` state.
+    pub eval: evaluators::EvalState,
     pub color: ColorBufferState,
     pub depth: DepthBufferState,
     pub stencil: StencilBufferState,
@@ -369,6 +372,7 @@ impl GlState {
             matrices: MatrixStacks::default(),
             lighting: LightingState::default(),
             fog: fog::FogState::default(),
+            eval: evaluators::EvalState::default(),
             color: ColorBufferState {
                 clear_color: [0.0; 4],
                 color_mask: [true; 4],
