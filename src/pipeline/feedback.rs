@@ -11,7 +11,8 @@
 //! Primitives come as the spec describes them for feedback (§5.3): a point; a line with
 //! whether the line stipple counter was reset before it (`glBegin`, each independent
 //! segment of `GL_LINES`, each polygon drawn as lines — the sink writes
-//! `GL_LINE_RESET_TOKEN` then); a polygon, whole, as clipping left it (a polygon is
+//! `GL_LINE_RESET_TOKEN` then, as §5.3 says, where Mesa 22's draw module reports it for
+//! polygon edges only); a polygon, whole, as clipping left it (a polygon is
 //! clipped as one, not split into triangles as the rasterizing draw splits it). A
 //! polygon in `GL_LINE` mode becomes its boundary edges (edge flags, §2.6.2), in
 //! `GL_POINT` mode the vertices that start a boundary edge, as set-up draws them.
@@ -137,8 +138,10 @@ pub fn run(
             match mode {
                 PolygonMode::Fill => sink.polygon(window),
                 PolygonMode::Line => {
+                    // The edges from the last vertex's on, around: Mesa's order (its
+                    // unfilled stage's), where the spec leaves it open.
                     let mut reset = true;
-                    for k in (0..n).filter(|&k| edge_flags[k]) {
+                    for k in (0..n).map(|k| (k + n - 1) % n).filter(|&k| edge_flags[k]) {
                         sink.line(&window[k], &window[(k + 1) % n], std::mem::take(&mut reset));
                     }
                 }
