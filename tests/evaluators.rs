@@ -8,6 +8,9 @@ use minigl::{Context, Gl};
 
 const SIZE: usize = 64;
 
+/// One GL command applied to a state machine, for tables of error cases.
+type GlCall = dyn Fn(&mut Gl);
+
 fn with_gl<R>(f: impl FnOnce(&mut Gl) -> R) -> R {
     let ctx = Context::builder(SIZE, SIZE).depth_stencil(24, 8).build().unwrap();
     ctx.with(|gl| {
@@ -113,28 +116,29 @@ fn maps_store_their_points_whatever_the_strides() {
 #[test]
 fn map_errors_change_nothing() {
     with_gl(|gl| {
-        let p = [1.0f32; 64];
+        static P: [f32; 64] = [1.0; 64];
+        let p = &P;
         gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 2, &[1.0, 2.0, 3.0, 4.0]);
         let before = map(gl, gl::MAP1_TEXTURE_COORD_2, gl::COEFF);
-        let cases: [(&str, Box<dyn Fn(&mut Gl)>, u32); 10] = [
+        let cases: [(&str, Box<GlCall>, u32); 10] = [
             (
                 "u1 == u2",
-                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 1.0, 1.0, 2, 2, &p)),
+                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 1.0, 1.0, 2, 2, p)),
                 gl::INVALID_VALUE,
             ),
             (
                 "order 0",
-                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 0, &p)),
+                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 0, p)),
                 gl::INVALID_VALUE,
             ),
             (
                 "order 31",
-                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 31, &p)),
+                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 31, p)),
                 gl::INVALID_VALUE,
             ),
             (
                 "stride < k",
-                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 1, 2, &p)),
+                Box::new(|gl| gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 1, 2, p)),
                 gl::INVALID_VALUE,
             ),
             (
@@ -144,27 +148,27 @@ fn map_errors_change_nothing() {
             ),
             (
                 "map2 target",
-                Box::new(|gl| gl.map1f(gl::MAP2_TEXTURE_COORD_2, 0.0, 1.0, 2, 2, &p)),
+                Box::new(|gl| gl.map1f(gl::MAP2_TEXTURE_COORD_2, 0.0, 1.0, 2, 2, p)),
                 gl::INVALID_ENUM,
             ),
             (
                 "v1 == v2",
-                Box::new(|gl| gl.map2f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 1.0, 1.0, 6, 2, &p)),
+                Box::new(|gl| gl.map2f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 1.0, 1.0, 6, 2, p)),
                 gl::INVALID_VALUE,
             ),
             (
                 "vstride < k",
-                Box::new(|gl| gl.map2f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 2, 2, &p)),
+                Box::new(|gl| gl.map2f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 2, 2, p)),
                 gl::INVALID_VALUE,
             ),
             (
                 "uorder 31",
-                Box::new(|gl| gl.map2f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 31, 0.0, 1.0, 3, 1, &p)),
+                Box::new(|gl| gl.map2f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 31, 0.0, 1.0, 3, 1, p)),
                 gl::INVALID_VALUE,
             ),
             (
                 "bad target",
-                Box::new(|gl| gl.map2f(gl::TEXTURE_2D, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, &p)),
+                Box::new(|gl| gl.map2f(gl::TEXTURE_2D, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, p)),
                 gl::INVALID_ENUM,
             ),
         ];
@@ -175,7 +179,7 @@ fn map_errors_change_nothing() {
             assert_eq!(map(gl, gl::MAP2_VERTEX_3, gl::ORDER), [1.0, 1.0], "{what}");
         }
         gl.begin(gl::POINTS);
-        gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 2, &p);
+        gl.map1f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 2, 2, p);
         gl.end();
         assert_eq!(gl.get_error(), gl::INVALID_OPERATION);
         assert_eq!(map(gl, gl::MAP1_TEXTURE_COORD_2, gl::COEFF), before);

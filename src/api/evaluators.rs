@@ -80,8 +80,9 @@ fn de_casteljau(points: &[f64], stride: usize, k: usize, order: usize, t: f64) -
     let mut n = order;
     while n > 2 {
         for i in 0..n - 1 {
-            for c in 0..k {
-                work[i][c] = (1.0 - t) * work[i][c] + t * work[i + 1][c];
+            let next = work[i + 1];
+            for (c, next) in work[i].iter_mut().zip(next).take(k) {
+                *c = (1.0 - t) * *c + t * next;
             }
         }
         n -= 1;
