@@ -1251,6 +1251,128 @@ fn gen_misc(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
     }
 }
 
+const MAP_TARGETS: &[GLenum] = &[
+    gl::MAP1_VERTEX_3,
+    gl::MAP1_VERTEX_4,
+    gl::MAP1_COLOR_4,
+    gl::MAP1_NORMAL,
+    gl::MAP1_TEXTURE_COORD_2,
+    gl::MAP2_VERTEX_3,
+    gl::MAP2_VERTEX_4,
+    gl::MAP2_COLOR_4,
+    gl::MAP2_NORMAL,
+    gl::MAP2_TEXTURE_COORD_4,
+];
+
+/// Evaluators (GL 2.1 §5.1): maps of random orders and strides, their enables, grids of
+/// a few segments, meshes over small ranges, and evaluations inside Begin/End.
+fn gen_evaluator(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
+    let target = rng.enumerant(MAP_TARGETS);
+    match rng.below(7) {
+        0 => {
+            let (order, stride) = (rng.range(-1, 6) as i32, rng.range(-1, 6) as i32);
+            let (u1, u2) = (rng.float(), rng.float());
+            let points: Vec<f32> = (0..64).map(|_| rng.float()).collect();
+            plan(format!("glMap1f({target:#x}, {u1}, {u2}, {stride}, {order})"), E | V, move |gl, _| {
+                gl.map1f(target, u1, u2, stride, order, &points)
+            })
+        }
+        1 => {
+            let o: [i32; 4] = std::array::from_fn(|_| rng.range(-1, 5) as i32);
+            let (u1, u2, v1, v2) = (rng.float(), rng.float(), rng.float(), rng.float());
+            let points: Vec<f64> = (0..256).map(|_| rng.float() as f64).collect();
+            plan(format!("glMap2d({target:#x}, strides/orders {o:?})"), E | V, move |gl, _| {
+                gl.map2d(target, u1 as f64, u2 as f64, o[0], o[1], v1 as f64, v2 as f64, o[2], o[3], &points)
+            })
+        }
+        2 => {
+            let cap = rng.pick(&[target, gl::AUTO_NORMAL]);
+            let on = rng.chance(70);
+            plan(format!("glEnable/Disable({cap:#x}, {on})"), E, move |gl, _| {
+                if on { gl.enable(cap) } else { gl.disable(cap) }
+            })
+        }
+        3 => {
+            let (un, vn) = (rng.range(-1, 6) as i32, rng.range(-1, 6) as i32);
+            let (a, b) = (rng.float(), rng.float());
+            plan(format!("glMapGrid1/2({un}, {vn})"), V, move |gl, _| {
+                gl.map_grid1f(un, a, b);
+                gl.map_grid2f(un, a, b, vn, b, a);
+            })
+        }
+        4 => {
+            let mode = rng.enumerant(&[gl::POINT, gl::LINE, gl::FILL]);
+            let r: [i32; 4] = std::array::from_fn(|_| rng.range(-3, 8) as i32);
+            plan(format!("glEvalMesh1/2({mode:#x}, {r:?})"), E, move |gl, _| {
+                gl.eval_mesh1(mode, r[0], r[1]);
+                gl.eval_mesh2(mode, r[0], r[1], r[2], r[3]);
+            })
+        }
+        5 => {
+            let query = rng.enumerant(&[gl::COEFF, gl::ORDER, gl::DOMAIN]);
+            plan(format!("glGetMap({target:#x}, {query:#x})"), E, move |gl, _| {
+                gl.get_map(target, query);
+            })
+        }
+        _ => {
+            let (u, v, i) = (rng.float(), rng.float(), rng.range(-2, 8) as i32);
+            plan_in_begin(format!("glEvalCoord/Point({u}, {v}, {i})"), 0, move |gl, _| {
+                gl.eval_coord1f(u);
+                gl.eval_coord2f(u, v);
+                gl.eval_point1(i);
+                gl.eval_point2(i, i);
+            })
+        }
+    }
+}
+
+/// Render modes (GL 2.1 §5.2–§5.3): selection and feedback buffers in the arena (the
+/// last 16 KiB, which no client array reaches at the offsets `pointer` chooses), the
+/// mode changes, the name stack, pass-through markers.
+fn gen_render_mode(rng: &mut Rng, env: &mut Env, _: &mut Gl) -> Planned {
+    let at = env.arena_ptr(ARENA_WORDS * 8 - 16384);
+    match rng.below(6) {
+        0 => {
+            let size = rng.pick(&[-1, 0, 3, 64, 4096]);
+            plan(format!("glSelectBuffer({size})"), V | O, move |gl, _| unsafe {
+                gl.select_buffer(size, at as *mut GLuint)
+            })
+        }
+        1 => {
+            let size = rng.pick(&[-1, 0, 5, 64, 4096]);
+            let kind = rng.enumerant(&[
+                gl::_2D,
+                gl::_3D,
+                gl::_3D_COLOR,
+                gl::_3D_COLOR_TEXTURE,
+                gl::_4D_COLOR_TEXTURE,
+            ]);
+            plan(format!("glFeedbackBuffer({size}, {kind:#x})"), E | V | O, move |gl, _| unsafe {
+                gl.feedback_buffer(size, kind, at as *mut GLfloat)
+            })
+        }
+        2 => {
+            let mode = rng.enumerant(&[gl::RENDER, gl::RENDER, gl::SELECT, gl::FEEDBACK]);
+            plan(format!("glRenderMode({mode:#x})"), E | O, move |gl, _| {
+                gl.render_mode(mode);
+            })
+        }
+        3 => {
+            let name = rng.next() as u32;
+            match rng.below(4) {
+                0 => plan("glInitNames".into(), 0, |gl, _| gl.init_names()),
+                1 => plan(format!("glPushName({name})"), SO, move |gl, _| gl.push_name(name)),
+                2 => plan("glPopName".into(), SU, |gl, _| gl.pop_name()),
+                _ => plan(format!("glLoadName({name})"), O, move |gl, _| gl.load_name(name)),
+            }
+        }
+        _ => {
+            let token = rng.float();
+            plan(format!("glPassThrough({token})"), 0, move |gl, _| gl.pass_through(token))
+        }
+    }
+}
+
 /// The generators with their weights.
 const GENERATORS: &[(u32, Generator)] = &[
     (3, gen_enable),
@@ -1289,11 +1411,13 @@ const GENERATORS: &[(u32, Generator)] = &[
     (5, gen_immediate_draw),
     (2, gen_query),
     (3, gen_misc),
+    (3, gen_evaluator),
+    (2, gen_render_mode),
 ];
 
 /// The generators legal between Begin and End, favoured while inside.
 const IN_BEGIN: &[Generator] =
-    &[gen_attribute, gen_attribute, gen_attribute, gen_material, gen_array_element, gen_end];
+    &[gen_attribute, gen_attribute, gen_attribute, gen_material, gen_array_element, gen_evaluator, gen_end];
 
 fn choose(rng: &mut Rng, in_begin: bool) -> Generator {
     if in_begin && rng.chance(70) {
