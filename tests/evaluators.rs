@@ -427,3 +427,42 @@ fn evaluated_meshes_draw_through_immediate_mode() {
         assert_eq!(lit, 48 * 48);
     })
 }
+
+/// The GL-named layer (what the C entry points forward to): the pointer forms read as
+/// many values as the order and strides say, and a null pointer is `GL_INVALID_VALUE`.
+#[test]
+fn the_gl_layer_reads_what_the_arguments_say() {
+    let ctx = Context::builder(8, 8).build().unwrap();
+    ctx.make_current().unwrap();
+    unsafe {
+        let p = [1.0f32, 2.0, 3.0, 4.0, 5.0, 6.0];
+        gl::Map1f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 2, p.as_ptr());
+        assert_eq!(gl::GetError(), gl::NO_ERROR);
+        gl::Map1f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 2, std::ptr::null());
+        assert_eq!(gl::GetError(), gl::INVALID_VALUE);
+        // Invalid arguments read nothing, whatever the pointer.
+        gl::Map1f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 99, std::ptr::null());
+        assert_eq!(gl::GetError(), gl::INVALID_VALUE);
+        let d = [0.5f64; 12];
+        gl::Map2d(gl::MAP2_TEXTURE_COORD_3, 0.0, 1.0, 6, 2, 0.0, 1.0, 3, 2, d.as_ptr());
+        assert_eq!(gl::GetError(), gl::NO_ERROR);
+        let mut f = [0.0f32; 8];
+        gl::GetMapfv(gl::MAP1_VERTEX_3, gl::COEFF, f.as_mut_ptr());
+        assert_eq!(f, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 0.0, 0.0]);
+        let mut i = [0i32; 4];
+        gl::GetMapiv(gl::MAP2_TEXTURE_COORD_3, gl::ORDER, i.as_mut_ptr());
+        assert_eq!(i, [2, 2, 0, 0]);
+        let mut dv = [0.0f64; 2];
+        gl::GetMapdv(gl::MAP1_VERTEX_3, gl::DOMAIN, dv.as_mut_ptr());
+        assert_eq!(dv, [0.0, 1.0]);
+        gl::GetMapfv(gl::MAP1_VERTEX_3, gl::COEFF, std::ptr::null_mut());
+        assert_eq!(gl::GetError(), gl::INVALID_VALUE);
+        gl::EvalCoord1fv(std::ptr::null());
+        assert_eq!(gl::GetError(), gl::INVALID_VALUE);
+        gl::MapGrid2d(2, 0.0, 1.0, 3, 0.0, 1.0);
+        let mut segments = [0; 2];
+        gl::GetIntegerv(gl::MAP2_GRID_SEGMENTS, segments.as_mut_ptr());
+        assert_eq!(segments, [2, 3]);
+    }
+    Context::release_current();
+}

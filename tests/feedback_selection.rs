@@ -527,3 +527,36 @@ fn name_stack_errors_and_overflow() {
         assert_eq!(b[0], 0xDEAD_BEEF);
     })
 }
+
+/// The GL-named layer (what the C entry points forward to).
+#[test]
+fn the_gl_layer_takes_buffers_and_null_pointers() {
+    let ctx = Context::builder(8, 8).build().unwrap();
+    ctx.make_current().unwrap();
+    let mut fb = [0.0f32; 16];
+    let mut sb = [0u32; 16];
+    unsafe {
+        gl::FeedbackBuffer(16, gl::_2D, std::ptr::null_mut());
+        assert_eq!(gl::GetError(), gl::INVALID_VALUE);
+        gl::SelectBuffer(16, std::ptr::null_mut());
+        assert_eq!(gl::GetError(), gl::INVALID_VALUE);
+        gl::FeedbackBuffer(16, gl::_2D, fb.as_mut_ptr());
+        gl::SelectBuffer(16, sb.as_mut_ptr());
+        let mut p: *mut std::ffi::c_void = std::ptr::null_mut();
+        gl::GetPointerv(gl::SELECTION_BUFFER_POINTER, &mut p);
+        assert_eq!(p as usize, sb.as_ptr() as usize);
+    }
+    assert_eq!(gl::RenderMode(gl::FEEDBACK), 0);
+    gl::PassThrough(5.0);
+    assert_eq!(gl::RenderMode(gl::SELECT), 2);
+    gl::PushName(3);
+    gl::RasterPos2f(0.0, 0.0);
+    gl::PopName();
+    assert_eq!(gl::RenderMode(gl::RENDER), 1);
+    assert_eq!(gl::GetError(), gl::NO_ERROR);
+    assert_eq!(&fb[..2], &[gl::PASS_THROUGH_TOKEN as f32, 5.0]);
+    // Window z 0.5 of the default depth range.
+    assert_eq!(sb[0], 1);
+    assert_eq!(sb[3], 3);
+    Context::release_current();
+}
