@@ -70,10 +70,18 @@ pub fn map2_extent(
 /// De Casteljau's construction on `order` points of `k` components: the curve's value
 /// at t, and its derivative with respect to t when asked. Points are read at
 /// `points[i * stride ..][..k]`.
-fn de_casteljau(points: &[f64], stride: usize, k: usize, order: usize, t: f64) -> ([f64; 4], [f64; 4]) {
+fn de_casteljau<P: Copy + Into<f64>>(
+    points: &[P],
+    stride: usize,
+    k: usize,
+    order: usize,
+    t: f64,
+) -> ([f64; 4], [f64; 4]) {
     let mut work = [[0.0f64; 4]; MAX_EVAL_ORDER];
     for (i, w) in work.iter_mut().enumerate().take(order) {
-        w[..k].copy_from_slice(&points[i * stride..][..k]);
+        for (w, &p) in w.iter_mut().zip(&points[i * stride..][..k]) {
+            *w = p.into();
+        }
     }
     // Reduce to two points; the value lies between them, the derivative is
     // (order − 1) times their difference.
@@ -103,8 +111,7 @@ fn de_casteljau(points: &[f64], stride: usize, k: usize, order: usize, t: f64) -
 /// A curve's value at u (unnormalized).
 pub fn eval_map1(map: &Map1, k: usize, u: f64) -> [f64; 4] {
     let t = (u - map.u1 as f64) / (map.u2 as f64 - map.u1 as f64);
-    let points: Vec<f64> = map.points.iter().map(|&p| p as f64).collect();
-    de_casteljau(&points, k, k, map.order, t).0
+    de_casteljau(&map.points, k, k, map.order, t).0
 }
 
 /// A patch's value at (u, v) and its partial derivatives ∂p/∂u and ∂p/∂v (with respect
@@ -113,7 +120,7 @@ pub fn eval_map2(map: &Map2, k: usize, u: f64, v: f64) -> [[f64; 4]; 3] {
     let du = map.u2 as f64 - map.u1 as f64;
     let dv = map.v2 as f64 - map.v1 as f64;
     let (s, t) = ((u - map.u1 as f64) / du, (v - map.v1 as f64) / dv);
-    let points: Vec<f64> = map.points.iter().map(|&p| p as f64).collect();
+    let points = &map.points;
     // Each row i (fixed u index) evaluated in v, with its v derivative.
     let mut rows = [0.0f64; 4 * MAX_EVAL_ORDER];
     let mut row_derivatives = [0.0f64; 4 * MAX_EVAL_ORDER];
