@@ -51,13 +51,14 @@ fn scene(gl: &mut Gl) {
     // The control net, as lines through the control points.
     gl.load_name(2);
     gl.color4f(0.4, 0.8, 1.0, 1.0);
-    for i in 0..4 {
+    let strip = |gl: &mut Gl, points: [[f32; 3]; 4]| {
         gl.begin(gl::LINE_STRIP);
-        (0..4).for_each(|j| gl.vertex4f(p[i][j][0], p[i][j][1], p[i][j][2], 1.0));
+        points.iter().for_each(|&[x, y, z]| gl.vertex4f(x, y, z, 1.0));
         gl.end();
-        gl.begin(gl::LINE_STRIP);
-        (0..4).for_each(|j| gl.vertex4f(p[j][i][0], p[j][i][1], p[j][i][2], 1.0));
-        gl.end();
+    };
+    for (i, row) in p.iter().enumerate() {
+        strip(gl, *row);
+        strip(gl, std::array::from_fn(|j| p[j][i]));
     }
     // A curve over the surface, coloured from red to yellow.
     gl.load_name(3);
