@@ -242,6 +242,18 @@ fn colours_are_flat_shaded_two_sided_and_clamped_and_texcoords_transformed() {
             draw(gl, gl::TRIANGLES, &[(1.0, 1.0), (1.0, 9.0), (9.0, 1.0)]);
         });
         assert_eq!(&v[5..9], &[0.5, 0.25, 1.0, 1.0]);
+        // Under minigl's per-fragment shading the reported colours are lit per vertex
+        // all the same.
+        let lit_point = |gl: &mut Gl| {
+            gl.normal3f(0.0, 0.0, 1.0);
+            point(gl, 1.0, 1.0, 0.0);
+        };
+        let (_, smooth) = feedback(gl, gl::_3D_COLOR, lit_point);
+        gl.shade_model(gl::MGL_PHONG);
+        let (_, phong) = feedback(gl, gl::_3D_COLOR, lit_point);
+        gl.shade_model(gl::SMOOTH);
+        assert_eq!(phong, smooth);
+        assert_eq!(&smooth[4..], &[0.1, 0.05, 0.2, 1.0]);
         gl.disable(gl::LIGHTING);
         // The texture matrix applies (§2.11.4).
         gl.matrix_mode(gl::TEXTURE);

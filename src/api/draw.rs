@@ -160,6 +160,12 @@ impl Gl {
         // Feedback reports texture unit 0's coordinates, which the vertex stage then
         // writes.
         state.vertex.texture_units_used = state.vertex.texture_units_used.max(1);
+        // Feedback reports colours lit per vertex, also under MGL_PHONG (which moves the
+        // lighting to the fragment stage when rasterizing).
+        if state.vertex.eye_varyings {
+            state.vertex.eye_varyings = false;
+            state.vertex.lighting = self.lighting();
+        }
         state.varying_count = state.varying_count.max(slot::TEXCOORD0 + 4);
         let mut scratch = std::mem::take(&mut self.feedback_scratch);
         let (vertices, elements) = match batch {
