@@ -466,3 +466,36 @@ fn the_gl_layer_reads_what_the_arguments_say() {
     }
     Context::release_current();
 }
+
+/// §5.1: with `GL_COLOR_MATERIAL`, an evaluated colour lights its vertex as the current
+/// colour would, but neither the current colour nor the tracked material changes.
+#[test]
+fn evaluated_colours_feed_color_material_without_changing_it() {
+    with_gl(|gl| {
+        gl.enable(gl::LIGHTING);
+        gl.enable(gl::COLOR_MATERIAL);
+        gl.color_material(gl::FRONT_AND_BACK, gl::AMBIENT);
+        gl.light_modelfv(gl::LIGHT_MODEL_AMBIENT, &[1.0, 1.0, 1.0, 1.0]);
+        gl.color4f(0.25, 0.25, 0.25, 1.0);
+        gl.map1f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 2, &[8.0, 8.0, 0.0, 40.0, 8.0, 0.0]);
+        gl.map1f(gl::MAP1_COLOR_4, 0.0, 1.0, 4, 1, &[0.5, 0.0, 0.75, 1.0]);
+        gl.enable(gl::MAP1_VERTEX_3);
+        gl.enable(gl::MAP1_COLOR_4);
+        let v = feedback(gl, gl::_3D_COLOR_TEXTURE, |gl| {
+            gl.begin(gl::POINTS);
+            gl.eval_coord1f(0.5);
+            gl.vertex4f(1.0, 1.0, 0.0, 1.0);
+            gl.end();
+        });
+        let v = points(&v);
+        // Ambient = global ambient × the tracked colour; default diffuse adds nothing
+        // without lights.
+        assert_eq!(&v[0][3..7], &[0.5, 0.0, 0.75, 1.0]);
+        assert_eq!(&v[1][3..7], &[0.25, 0.25, 0.25, 1.0]);
+        let mut c = [0.0f32; 4];
+        gl.get_materialfv(gl::FRONT, gl::AMBIENT, &mut c);
+        assert_eq!(c, [0.25, 0.25, 0.25, 1.0]);
+        gl.get_floatv(gl::CURRENT_COLOR, &mut c);
+        assert_eq!(c, [0.25, 0.25, 0.25, 1.0]);
+    })
+}
