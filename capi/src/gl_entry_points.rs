@@ -494,7 +494,7 @@ exports! {
     fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) => gl::EvalMesh1;
     fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) => gl::EvalMesh2;
 
-    // Selection and feedback (§5.2-§5.3).
+    // Selection and feedback (§5.2–§5.3).
     fn glRenderMode(mode: GLenum) -> GLint => gl::RenderMode;
     fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) => gl::SelectBuffer;
     fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) => gl::FeedbackBuffer;
