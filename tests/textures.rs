@@ -703,3 +703,39 @@ fn images_from_the_pixel_unpack_buffer() {
         })
         .unwrap();
 }
+
+#[test]
+fn the_texture_attribute_group() {
+    context()
+        .with(|gl| {
+            gl.bind_texture(gl::TEXTURE_2D, 1);
+            gl.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
+            gl.active_texture(gl::TEXTURE1);
+            gl.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::ADD as i32);
+            gl.push_attrib(gl::TEXTURE_BIT);
+            // Change the active unit, its environment, a binding and the bound
+            // object's parameters; delete another bound texture.
+            gl.active_texture(gl::TEXTURE0);
+            gl.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::REPEAT as i32);
+            gl.bind_texture(gl::TEXTURE_2D, 2);
+            gl.active_texture(gl::TEXTURE1);
+            gl.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            gl.bind_texture(gl::TEXTURE_3D, 3);
+            gl.delete_textures(1, &[3]);
+            gl.bind_texture(gl::TEXTURE_1D, 4);
+            gl.pop_attrib();
+            assert_eq!(error(gl), gl::NO_ERROR);
+            assert_eq!(int(gl, gl::ACTIVE_TEXTURE), gl::TEXTURE1 as i32);
+            let mut mode = [0];
+            gl.get_tex_enviv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &mut mode);
+            assert_eq!(mode[0], gl::ADD as i32);
+            assert_eq!(int(gl, gl::TEXTURE_BINDING_1D), 0);
+            gl.active_texture(gl::TEXTURE0);
+            assert_eq!(int(gl, gl::TEXTURE_BINDING_2D), 1);
+            assert_eq!(tex_param(gl, gl::TEXTURE_2D, gl::TEXTURE_WRAP_S), gl::CLAMP as i32);
+            // Texture 2 was not bound at the push: its parameters stay as they are.
+            gl.bind_texture(gl::TEXTURE_2D, 2);
+            assert_eq!(tex_param(gl, gl::TEXTURE_2D, gl::TEXTURE_WRAP_S), gl::REPEAT as i32);
+        })
+        .unwrap();
+}

@@ -44,6 +44,7 @@ impl Gl {
             polygon: has(gl::POLYGON_BIT).then_some(s.polygon),
             polygon_stipple: has(gl::POLYGON_STIPPLE_BIT).then_some(s.polygon_stipple),
             eval_grids: has(gl::EVAL_BIT).then_some(s.eval.grids),
+            textures: has(gl::TEXTURE_BIT).then(|| self.saved_textures()),
         };
         self.state.attrib_stack.push(saved);
     }
@@ -110,6 +111,10 @@ impl Gl {
         if let Some(v) = saved.polygon_stipple {
             s.polygon_stipple = v;
         }
+        if let Some(v) = saved.textures {
+            self.restore_textures(v);
+        }
+        let s = &mut self.state;
         if let Some(v) = saved.eval_grids {
             s.eval.grids = v;
         }

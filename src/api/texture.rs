@@ -30,8 +30,9 @@ use crate::pixel::transfer::{ColorTransfer, IndexToRgba};
 use crate::pixel::unpack::Unpacker;
 use crate::pixel::{PixelFormat, PixelFormatType, PixelLayout, PixelType};
 use crate::state::PixelStoreModes;
+use crate::state::attrib::SavedTextures;
 use crate::state::enable::MAX_TEXTURE_UNITS;
-use crate::state::texture::{CombineFunc, CombineOperand, CombineSource, EnvMode};
+use crate::state::texture::{CombineFunc, CombineOperand, CombineSource, EnvMode, TextureUnit};
 use crate::types::*;
 use std::ffi::c_void;
 use std::sync::Arc;
@@ -1436,6 +1437,36 @@ impl Gl {
             self.errors.record(GlError::invalid_enum(CALL, what, v));
         }
         value
+    }
+
+    /// The `GL_TEXTURE_BIT` group as `glPushAttrib` saves it.
+    pub(super) fn saved_textures(&self) -> SavedTextures {
+        let t = &self.state.textures;
+        SavedTextures {
+            active: self.state.active_texture,
+            units: t.units.clone(),
+            params: t.units.iter().map(|u| u.bound.each_ref().map(|o| lock(&o.data).params)).collect(),
+        }
+    }
+
+    /// Restores a saved `GL_TEXTURE_BIT` group (§6.1.14). A binding whose texture was
+    /// deleted since goes back to the default texture, as Mesa restores it.
+    pub(super) fn restore_textures(&mut self, saved: SavedTextures) {
+        self.state.active_texture = saved.active;
+        let defaults = self.state.textures.defaults.clone();
+        for (unit, (saved_unit, params)) in saved.units.into_iter().zip(saved.params).enumerate() {
+            let mut bound = saved_unit.bound;
+            for (target, object) in bound.iter_mut().enumerate() {
+                let alive = object.name == 0
+                    || lock(&self.share.textures).get(object.name).is_some_and(|o| Arc::ptr_eq(o, object));
+                if !alive {
+                    *object = defaults[target].clone();
+                } else {
+                    lock(&object.data).params = params[target];
+                }
+            }
+            self.state.textures.units[unit] = TextureUnit { bound, env: saved_unit.env };
+        }
     }
 
     /// The texture state `glGet` reports (GL 2.1 tables 6.19–6.20, 6.36): the active

@@ -42,6 +42,18 @@ pub struct SavedAttrib {
     pub polygon_stipple: Option<super::polygon::PolygonStipple>,
     /// `GL_EVAL_BIT`: the map grids (the enables travel with `enables`).
     pub eval_grids: Option<super::evaluators::MapGrids>,
+    /// `GL_TEXTURE_BIT` (tables 6.19–6.21): the active unit, each unit's bindings and
+    /// environment, and the parameters of each bound object.
+    pub textures: Option<SavedTextures>,
+}
+
+/// The `GL_TEXTURE_BIT` group.
+#[derive(Debug, Clone)]
+pub struct SavedTextures {
+    pub active: usize,
+    pub units: [super::texture::TextureUnit; super::enable::MAX_TEXTURE_UNITS],
+    /// Per unit, per target, the bound object's parameters when pushed.
+    pub params: Vec<[crate::objects::texture::TextureParams; 4]>,
 }
 
 /// One `glPushClientAttrib` entry.
