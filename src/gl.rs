@@ -70,6 +70,7 @@ macro_rules! commands {
         $(
             #[doc = concat!("`gl", stringify!($name), "` on the current context.")]
             #[inline]
+            #[allow(clippy::too_many_arguments)]
             pub fn $name($($arg: $ty),*) $(-> $ret)? {
                 current(|gl| gl.$method($($arg),*))
             }
@@ -1442,4 +1443,13 @@ pub unsafe fn GetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum
         Some(out) => gl.get_tex_level_parameterfv(target, level, pname, out),
         None => null_pointer(gl, "glGetTexLevelParameterfv", "params"),
     })
+}
+
+commands! {
+    fn CopyTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint) = copy_tex_image_1d;
+    fn CopyTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei, border: GLint) = copy_tex_image_2d;
+    fn CopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) = copy_tex_sub_image_1d;
+    fn CopyTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) = copy_tex_sub_image_2d;
+    fn CopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) = copy_tex_sub_image_3d;
+    fn GenerateMipmap(target: GLenum) = generate_mipmap;
 }

@@ -739,3 +739,133 @@ fn the_texture_attribute_group() {
         })
         .unwrap();
 }
+
+#[test]
+fn copies_from_the_framebuffer() {
+    let ctx = Context::builder(8, 8).depth_bits(24).build().unwrap();
+    ctx.with(|gl| {
+        gl.clear_color(1.0, 0.0, 0.0, 1.0);
+        gl.clear(gl::COLOR_BUFFER_BIT);
+        gl.enable(gl::SCISSOR_TEST);
+        gl.scissor(2, 3, 1, 1);
+        gl.clear_color(0.0, 0.0, 1.0, 0.5);
+        gl.clear_depth(0.25);
+        gl.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        gl.disable(gl::SCISSOR_TEST);
+        gl.bind_texture(gl::TEXTURE_2D, 1);
+        // A 2×2 copy from (1, 3): its second texel is the blue pixel at (2, 3).
+        gl.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 1, 3, 2, 2, 0);
+        assert_eq!(error(gl), gl::NO_ERROR);
+        let mut out = [0u8; 16];
+        gl.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(&out[..8], &[255, 0, 0, 255, 0, 0, 255, 128]);
+        // Outside the window: zero here (undefined by GL).
+        gl.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 1, 7, 7, 2, 1);
+        gl.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out);
+        assert_eq!(&out[8..], &[255, 0, 0, 255, 0, 0, 0, 0]);
+        // Into luminance: red is L.
+        gl.copy_tex_image_1d(gl::TEXTURE_1D, 0, gl::LUMINANCE, 2, 3, 2, 0);
+        let mut rgba = [0u8; 8];
+        gl.bind_texture(gl::TEXTURE_1D, 2);
+        gl.copy_tex_image_1d(gl::TEXTURE_1D, 0, gl::LUMINANCE, 1, 3, 2, 0);
+        gl.get_tex_image(gl::TEXTURE_1D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut rgba);
+        assert_eq!(rgba, [255, 0, 0, 255, 0, 0, 0, 255]);
+        // A depth texture from the depth buffer.
+        gl.bind_texture(gl::TEXTURE_2D, 3);
+        gl.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, 2, 3, 1, 1, 0);
+        let mut depth = [0f32];
+        gl.get_tex_image(
+            gl::TEXTURE_2D,
+            0,
+            gl::DEPTH_COMPONENT,
+            gl::FLOAT,
+            bytemuck::cast_slice_mut(&mut depth),
+        );
+        assert!((depth[0] - 0.25).abs() < 1e-6, "{depth:?}");
+        // Errors: a proxy, a bad border, a level without an image, past the edge.
+        gl.copy_tex_image_2d(gl::PROXY_TEXTURE_2D, 0, gl::RGBA, 0, 0, 2, 2, 0);
+        assert_eq!(error(gl), gl::INVALID_ENUM);
+        gl.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 2, 2, 3);
+        assert_eq!(error(gl), gl::INVALID_VALUE);
+        gl.bind_texture(gl::TEXTURE_2D, 1);
+        gl.copy_tex_sub_image_2d(gl::TEXTURE_2D, 1, 0, 0, 0, 0, 1, 1);
+        assert_eq!(error(gl), gl::INVALID_OPERATION);
+        gl.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 1, 1, 0, 0, 2, 2);
+        assert_eq!(error(gl), gl::INVALID_VALUE);
+    })
+    .unwrap();
+    // Without a depth buffer a depth copy is GL_INVALID_OPERATION.
+    context()
+        .with(|gl| {
+            gl.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, 0, 0, 1, 1, 0);
+            assert_eq!(error(gl), gl::INVALID_OPERATION);
+        })
+        .unwrap();
+}
+
+#[test]
+fn mipmaps_are_box_filtered_down_to_one_texel() {
+    context()
+        .with(|gl| {
+            gl.bind_texture(gl::TEXTURE_2D, 1);
+            // 4×2: the 2×1 level averages 2×2 blocks, the 1×1 level the two of those.
+            let texels: Vec<u8> = (0..8u8).flat_map(|i| [i * 30, 255 - i * 30, 10, 255]).collect();
+            gl.tex_image_2d(
+                gl::TEXTURE_2D,
+                0,
+                gl::RGBA as i32,
+                4,
+                2,
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                Some(&texels),
+            );
+            gl.generate_mipmap(gl::TEXTURE_2D);
+            assert_eq!(error(gl), gl::NO_ERROR);
+            assert_eq!(level_param(gl, gl::TEXTURE_2D, 1, gl::TEXTURE_WIDTH), 2);
+            assert_eq!(level_param(gl, gl::TEXTURE_2D, 1, gl::TEXTURE_HEIGHT), 1);
+            assert_eq!(level_param(gl, gl::TEXTURE_2D, 2, gl::TEXTURE_WIDTH), 1);
+            assert_eq!(level_param(gl, gl::TEXTURE_2D, 3, gl::TEXTURE_WIDTH), 0);
+            let mut level1 = [0u8; 8];
+            gl.get_tex_image(gl::TEXTURE_2D, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut level1);
+            // Red of texels 0, 1, 4, 5: 0, 30, 120, 150 → 75.
+            assert_eq!(level1, [75, 180, 10, 255, 135, 120, 10, 255]);
+            let mut level2 = [0u8; 4];
+            gl.get_tex_image(gl::TEXTURE_2D, 2, gl::RGBA, gl::UNSIGNED_BYTE, &mut level2);
+            assert_eq!(level2, [105, 150, 10, 255]);
+            // GL_GENERATE_MIPMAP follows changes of the base level.
+            gl.tex_parameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+            gl.tex_sub_image_2d(
+                gl::TEXTURE_2D,
+                0,
+                0,
+                0,
+                1,
+                1,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                &[255, 255, 10, 255],
+            );
+            gl.get_tex_image(gl::TEXTURE_2D, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut level1);
+            assert_eq!(&level1[..4], &[139, 180, 10, 255]);
+            // A cube map needs six equal faces; a bad target is an enum error.
+            gl.bind_texture(gl::TEXTURE_CUBE_MAP, 2);
+            gl.tex_image_2d(
+                gl::TEXTURE_CUBE_MAP_POSITIVE_X,
+                0,
+                gl::RGBA as i32,
+                2,
+                2,
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                None,
+            );
+            gl.generate_mipmap(gl::TEXTURE_CUBE_MAP);
+            assert_eq!(error(gl), gl::INVALID_OPERATION);
+            gl.generate_mipmap(gl::PROXY_TEXTURE_2D);
+            assert_eq!(error(gl), gl::INVALID_ENUM);
+        })
+        .unwrap();
+}

@@ -498,6 +498,13 @@ exports! {
     fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) => gl::TexEnvfv;
     fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) => gl::GetTexEnviv;
     fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) => gl::GetTexEnvfv;
+    fn glCopyTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint) => gl::CopyTexImage1D;
+    fn glCopyTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei, border: GLint) => gl::CopyTexImage2D;
+    fn glCopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) => gl::CopyTexSubImage1D;
+    fn glCopyTexSubImage2D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) => gl::CopyTexSubImage2D;
+    fn glCopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) => gl::CopyTexSubImage3D;
+    fn glGenerateMipmap(target: GLenum) => gl::GenerateMipmap;
+    fn glGenerateMipmapEXT(target: GLenum) => gl::GenerateMipmap;
     // Evaluators (§5.1).
     fn glMap1f(target: GLenum, u1: GLfloat, u2: GLfloat, stride: GLint, order: GLint, points: *const GLfloat) => gl::Map1f;
     fn glMap1d(target: GLenum, u1: GLdouble, u2: GLdouble, stride: GLint, order: GLint, points: *const GLdouble) => gl::Map1d;

@@ -501,7 +501,9 @@ impl Gl {
                 base: spec.base,
                 texels,
             };
-            lock(&texture.data).set_level(spec.at.face, spec.level, Some(image));
+            let mut data = lock(&texture.data);
+            data.set_level(spec.at.face, spec.level, Some(image));
+            data.generate_mipmaps_if_asked(spec.at.face, spec.level);
             Ok(())
         })();
         self.record(r)
@@ -764,6 +766,7 @@ impl Gl {
                     }
                 }
             }
+            data.generate_mipmaps_if_asked(at.face, level as usize);
             Ok(())
         })();
         self.record(r)
@@ -811,6 +814,302 @@ impl Gl {
             }
             Err(e) => self.errors.record(e),
         }
+    }
+
+    // ---- Copies from the framebuffer (§3.8.1–§3.8.2) ---------------------------------
+
+    /// The framebuffer rectangle `[x, x + w) × [y, y + h)` as texels of `base`: colour
+    /// from the read buffer, or depth for a depth texture, through the pixel transfer
+    /// as `glCopyPixels` takes it (§3.8.1). Pixels outside the window (undefined by
+    /// GL) are zero. Queued drawing lands first.
+    fn framebuffer_texels(
+        &mut self,
+        call: &'static str,
+        base: BaseFormat,
+        [x, y, w, h]: [i64; 4],
+    ) -> GlResult<Texels> {
+        let count =
+            (w as usize).checked_mul(h as usize).ok_or_else(|| GlError::out_of_memory(call, "no memory"))?;
+        let oom = || GlError::out_of_memory(call, "no memory for the image");
+        self.finish_rendering();
+        let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
+        let inside = |i: i64, j: i64| (0..fw).contains(&(x + i)) && (0..fh).contains(&(y + j));
+        let t = &self.state.pixel_mode.transfer;
+        if base == BaseFormat::DepthComponent {
+            let Some(d) = self.fb.depth_stencil.as_ref().filter(|d| d.has_depth()) else {
+                return Err(GlError::invalid_operation(call, "a depth texture needs a depth buffer"));
+            };
+            let mut texels = zeroed(count, 0.0f32).ok_or_else(oom)?;
+            let max = d.max_value() as f64;
+            for j in 0..h {
+                for i in 0..w {
+                    if inside(i, j) {
+                        let z = d.depth(((y + j) * fw + x + i) as usize) as f64 / max;
+                        let z = (z as f32 * t.depth_scale + t.depth_bias).clamp(0.0, 1.0);
+                        texels[(j * w + i) as usize] = z;
+                    }
+                }
+            }
+            return Ok(Texels::Depth(texels));
+        }
+        let Some(source) = self.read_target().and_then(|id| self.fb.color(id)) else {
+            return Err(GlError::invalid_operation(call, "the read buffer does not exist"));
+        };
+        let transfer = ColorTransfer::new(t, &self.state.pixel_maps).map(|ct| ct.table8());
+        let mut texels = zeroed(count, [0u8; 4]).ok_or_else(oom)?;
+        for j in 0..h {
+            for i in 0..w {
+                if inside(i, j) {
+                    let p = source.get((x + i) as usize, (y + j) as usize);
+                    let p = match &transfer {
+                        Some(table) => std::array::from_fn(|k| to_unorm8(table[k][p[k] as usize])),
+                        None => p,
+                    };
+                    texels[(j * w + i) as usize] = base.expand(p);
+                }
+            }
+        }
+        Ok(Texels::Color(texels))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: GLint,
+        internal_format: GLenum,
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+        border: GLint,
+    ) {
+        self.copy_tex_image(1, target, level, internal_format, x, y, width, 1, border)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: GLint,
+        internal_format: GLenum,
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+        height: GLsizei,
+        border: GLint,
+    ) {
+        self.copy_tex_image(2, target, level, internal_format, x, y, width, height, border)
+    }
+
+    pub fn copy_tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: GLint,
+        xoffset: GLint,
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+    ) {
+        self.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], x, y, width, 1)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: GLint,
+        xoffset: GLint,
+        yoffset: GLint,
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+        height: GLsizei,
+    ) {
+        self.copy_tex_sub_image(2, target, level, [xoffset, yoffset, 0], x, y, width, height)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: GLint,
+        xoffset: GLint,
+        yoffset: GLint,
+        zoffset: GLint,
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+        height: GLsizei,
+    ) {
+        self.copy_tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], x, y, width, height)
+    }
+
+    /// `glCopyTexImage1D` (`dims` 1, `height` 1) and `glCopyTexImage2D`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_image(
+        &mut self,
+        dims: usize,
+        target: GLenum,
+        level: GLint,
+        internal_format: GLenum,
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+        height: GLsizei,
+        border: GLint,
+    ) {
+        let call = if dims == 1 { "glCopyTexImage1D" } else { "glCopyTexImage2D" };
+        let r = (|| {
+            // Validated as the matching glTexImage with data of the internal format's kind.
+            let depth = base_format(internal_format as GLint) == Some(BaseFormat::DepthComponent);
+            let (format, type_) =
+                if depth { (gl::DEPTH_COMPONENT, gl::FLOAT) } else { (gl::RGBA, gl::UNSIGNED_BYTE) };
+            let size = [width, if dims == 1 { 1 } else { height }, 1];
+            let spec = self.plan_image(
+                call,
+                dims,
+                target,
+                level,
+                internal_format as GLint,
+                size,
+                border,
+                format,
+                type_,
+            )?;
+            if spec.at.proxy {
+                return Err(GlError::invalid_enum(call, "target", target));
+            }
+            let rect = [
+                x as i64 - spec.border as i64,
+                y as i64 - spec.border as i64,
+                spec.size[0] as i64,
+                spec.size[1] as i64,
+            ];
+            let texels = self.framebuffer_texels(call, spec.base, rect)?;
+            let image = Level {
+                width: spec.size[0],
+                height: spec.size[1],
+                depth: 1,
+                border: spec.border,
+                internal_format: spec.internal_format,
+                base: spec.base,
+                texels,
+            };
+            let texture = self.bound_texture(spec.at.target);
+            let mut data = lock(&texture.data);
+            data.set_level(spec.at.face, spec.level, Some(image));
+            data.generate_mipmaps_if_asked(spec.at.face, spec.level);
+            Ok(())
+        })();
+        self.record(r)
+    }
+
+    /// `glCopyTexSubImage1D/2D/3D` (§3.8.2): the framebuffer rectangle at (x, y) into
+    /// `offset` of an existing level (for 3D, into image `offset[2]`).
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_tex_sub_image(
+        &mut self,
+        dims: usize,
+        target: GLenum,
+        level: GLint,
+        offset: [GLint; 3],
+        x: GLint,
+        y: GLint,
+        width: GLsizei,
+        height: GLsizei,
+    ) {
+        let call =
+            ["glCopyTexSubImage1D", "glCopyTexSubImage2D", "glCopyTexSubImage3D"][dims.clamp(1, 3) - 1];
+        if self.reject_in_begin_end(call) {
+            return;
+        }
+        let r = (|| {
+            let at = image_target(target, dims)
+                .filter(|at| !at.proxy)
+                .ok_or_else(|| GlError::invalid_enum(call, "target", target))?;
+            let max_level = max_size(at.target).trailing_zeros() as i64;
+            if level < 0 || level as i64 > max_level {
+                return Err(GlError::invalid_value(
+                    call,
+                    format!("level {level} is outside 0..={max_level}"),
+                ));
+            }
+            let texture = self.bound_texture(at.target);
+            let (base, starts) = {
+                let data = lock(&texture.data);
+                let image = data
+                    .level(at.face, level as usize)
+                    .ok_or_else(|| GlError::invalid_operation(call, format!("level {level} has no image")))?;
+                let full = [image.width, image.height, image.depth];
+                let b = image.border as i64;
+                let size = [width as i64, if dims == 1 { 1 } else { height as i64 }, 1];
+                let mut starts = [0usize; 3];
+                for d in 0..3 {
+                    let (o, s) = (if d < dims { offset[d] as i64 } else { 0 }, size[d]);
+                    let (lo, hi) = if d < dims { (-b, full[d] as i64 - b) } else { (0, full[d] as i64) };
+                    if s < 0 || o < lo || o + s > hi {
+                        return Err(GlError::invalid_value(
+                            call,
+                            format!("offset {o} size {s} outside the image"),
+                        ));
+                    }
+                    starts[d] = (o + if d < dims { b } else { 0 }) as usize;
+                }
+                (image.base, starts)
+            };
+            let h = if dims == 1 { 1 } else { height as i64 };
+            let block = self.framebuffer_texels(call, base, [x as i64, y as i64, width as i64, h])?;
+            let mut data = lock(&texture.data);
+            let Some(image) = data.faces[at.face].get_mut(level as usize).and_then(Option::as_mut) else {
+                return Ok(());
+            };
+            let w = width as usize;
+            for j in 0..h as usize {
+                let to = image.index(starts[0], starts[1] + j, starts[2]);
+                match (&mut image.texels, &block) {
+                    (Texels::Color(dst), Texels::Color(src)) => {
+                        dst[to..to + w].copy_from_slice(&src[j * w..][..w])
+                    }
+                    (Texels::Depth(dst), Texels::Depth(src)) => {
+                        dst[to..to + w].copy_from_slice(&src[j * w..][..w])
+                    }
+                    _ => {}
+                }
+            }
+            data.generate_mipmaps_if_asked(at.face, level as usize);
+            Ok(())
+        })();
+        self.record(r)
+    }
+
+    /// `glGenerateMipmap` (GL 3.0 §3.8.8, ARB_framebuffer_object): the levels below the
+    /// base level of the texture bound to `target`, each the 2×2 box filter of the one
+    /// above, down to 1×1.
+    pub fn generate_mipmap(&mut self, target: GLenum) {
+        const CALL: &str = "glGenerateMipmap";
+        if self.reject_in_begin_end(CALL) {
+            return;
+        }
+        let r = (|| {
+            let t = bind_target(target).ok_or_else(|| GlError::invalid_enum(CALL, "target", target))?;
+            let texture = self.bound_texture(t);
+            let mut data = lock(&texture.data);
+            let base = data.params.base_level as usize;
+            if t == TextureTarget::CubeMap {
+                // A cube map must be cube complete at the base level.
+                let first = data.level(0, base).map(|l| (l.width, l.internal_format));
+                if first.is_none()
+                    || (1..6).any(|f| data.level(f, base).map(|l| (l.width, l.internal_format)) != first)
+                {
+                    return Err(GlError::invalid_operation(CALL, "the cube map is not cube complete"));
+                }
+            }
+            for face in 0..t.faces() {
+                data.generate_mipmaps(face, base);
+            }
+            Ok(())
+        })();
+        self.record(r)
     }
 
     // ---- Parameters (§3.8.4) --------------------------------------------------------

@@ -238,6 +238,118 @@ impl TextureData {
     }
 }
 
+impl TextureData {
+    /// `GL_GENERATE_MIPMAP` (GL 2.1 §3.8.8): after level `level` of `face` changed,
+    /// when it is the base level and the parameter is set, the levels below follow.
+    pub fn generate_mipmaps_if_asked(&mut self, face: usize, level: usize) {
+        if self.params.generate_mipmap && level == self.params.base_level as usize {
+            self.generate_mipmaps(face, level);
+        }
+    }
+
+    /// Replaces the levels below `base` of `face` by the chain of 2×2 (2×2×2 for 3D)
+    /// box-filtered images down to 1×1 (each size halved and floored, at least 1; a
+    /// texel of an odd size's last row or column is dropped, as Mesa's box filter
+    /// does). Borders are not kept (the new levels have none). Nothing happens without
+    /// a base image, or when memory runs out (the levels stay as they were).
+    pub fn generate_mipmaps(&mut self, face: usize, base: usize) {
+        let Some(top) = self.level(face, base).cloned() else { return };
+        let b = top.border;
+        let mut size =
+            [top.width - 2 * b, top.height - 2 * b, top.depth - if top.depth > 1 { 2 * b } else { 0 }];
+        // The inner image of the base level, without its border.
+        let mut current = inner_texels(&top);
+        let mut level = base;
+        while size.iter().any(|&s| s > 1) {
+            let next = size.map(|s| (s / 2).max(1));
+            let Some(texels) = box_filter(&current, size, next) else { return };
+            level += 1;
+            self.set_level(
+                face,
+                level,
+                Some(Level {
+                    width: next[0],
+                    height: next[1],
+                    depth: next[2],
+                    border: 0,
+                    internal_format: top.internal_format,
+                    base: top.base,
+                    texels: texels.clone(),
+                }),
+            );
+            current = texels;
+            size = next;
+        }
+    }
+}
+
+/// A level's texels without the border.
+fn inner_texels(level: &Level) -> Texels {
+    let b = level.border;
+    let bz = if level.depth > 1 { b } else { 0 };
+    let (w, h, d) = (level.width - 2 * b, level.height - 2 * b, level.depth - 2 * bz);
+    let indices = (0..d).flat_map(|k| (0..h).flat_map(move |j| (0..w).map(move |i| (i + b, j + b, k + bz))));
+    match &level.texels {
+        Texels::Color(t) => Texels::Color(indices.map(|(i, j, k)| t[level.index(i, j, k)]).collect()),
+        Texels::Depth(t) => Texels::Depth(indices.map(|(i, j, k)| t[level.index(i, j, k)]).collect()),
+    }
+}
+
+/// One level down: each texel the average of the 2 (per dimension that shrinks) source
+/// texels it covers, rounded to nearest.
+fn box_filter(src: &Texels, [sw, sh, sd]: [usize; 3], [w, h, d]: [usize; 3]) -> Option<Texels> {
+    // Per dimension, the source coordinates a texel averages: 2i and 2i + 1, or i twice
+    // when that dimension does not shrink (size 1).
+    let pick = |i: usize, s: usize, n: usize| if s == n { [i, i] } else { [2 * i, 2 * i + 1] };
+    let count = w.checked_mul(h)?.checked_mul(d)?;
+    let at = |i: usize, j: usize, k: usize| (k * sh + j) * sw + i;
+    match src {
+        Texels::Color(t) => {
+            let mut out = Vec::new();
+            out.try_reserve_exact(count).ok()?;
+            for k in 0..d {
+                for j in 0..h {
+                    for i in 0..w {
+                        let mut sum = [0u32; 4];
+                        for kk in pick(k, sd, d) {
+                            for jj in pick(j, sh, h) {
+                                for ii in pick(i, sw, w) {
+                                    let p = t[at(ii, jj, kk)];
+                                    for c in 0..4 {
+                                        sum[c] += p[c] as u32;
+                                    }
+                                }
+                            }
+                        }
+                        out.push(sum.map(|v| ((v + 4) / 8) as u8));
+                    }
+                }
+            }
+            Some(Texels::Color(out))
+        }
+        Texels::Depth(t) => {
+            let mut out = Vec::new();
+            out.try_reserve_exact(count).ok()?;
+            for k in 0..d {
+                for j in 0..h {
+                    for i in 0..w {
+                        let mut sum = 0.0f32;
+                        for kk in pick(k, sd, d) {
+                            for jj in pick(j, sh, h) {
+                                for ii in pick(i, sw, w) {
+                                    sum += t[at(ii, jj, kk)];
+                                }
+                            }
+                        }
+                        out.push(sum / 8.0);
+                    }
+                }
+            }
+            Some(Texels::Depth(out))
+        }
+    }
+}
+
 /// A texture object, shared through `Arc` by its name table entry and its bind points
 /// (name 0: a context's default texture of a target, §3.8.12).
 #[derive(Debug)]

@@ -336,3 +336,61 @@ SCENE(textures_parameters_and_environment, "textures", 0, 0.0, 0) {
     log_error("end");
     paint_all(60, 40, 20);
 }
+
+SCENE(textures_copies_and_mipmaps, "textures", 1, 0.0, 0) {
+    /* A framebuffer pattern to copy from. */
+    paint_all(30, 60, 90);
+    paint(8, 8, 8, 8, 250, 10, 20);
+    paint(16, 8, 8, 8, 10, 240, 30);
+    paint(8, 16, 8, 8, 40, 50, 230);
+    paint(16, 16, 8, 8, 200, 200, 20);
+    glDisable(GL_SCISSOR_TEST);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindTexture(GL_TEXTURE_2D, 1);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 16, 16, 0);
+    log_level("copy", GL_TEXTURE_2D, 0);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 14, 18, 8, 4);
+    log_error("sub copy");
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 12, 12, 0, 0, 8, 8);
+    log_error("sub copy past the edge");
+    glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+    log_error("copy to a proxy");
+    /* Mipmaps of the copy, each level read back and drawn. */
+    glGenerateMipmap(GL_TEXTURE_2D);
+    log_error("generate");
+    static GLubyte out[16 * 16 * 4];
+    int x = 40;
+    for (int level = 0; level <= 4; level++) {
+        GLint w = 0, h = 0;
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &w);
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &h);
+        log_text("level %d: %d x %d", level, w, h);
+        glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA, GL_UNSIGNED_BYTE, out);
+        int zoom = 16 >> level;
+        glPixelZoom(zoom > 1 ? (float)zoom / 2.0f : 1.0f, zoom > 1 ? (float)zoom / 2.0f : 1.0f);
+        draw_at(x, 40, w, h, out);
+        x += 18;
+    }
+    glPixelZoom(1.0f, 1.0f);
+    /* GL_GENERATE_MIPMAP after a sub-image of the base level. */
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    static const GLubyte white[4 * 4 * 4] = {
+        255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255,
+        255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255,
+        255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255,
+        255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255,
+    };
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    glGetTexImage(GL_TEXTURE_2D, 2, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    glPixelZoom(8.0f, 8.0f);
+    draw_at(40, 80, 4, 4, out);
+    glPixelZoom(1.0f, 1.0f);
+    /* A luminance copy of the blue square. */
+    glBindTexture(GL_TEXTURE_1D, 2);
+    glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE_ALPHA, 6, 18, 6, 0);
+    log_level("1D copy", GL_TEXTURE_1D, 0);
+    glGetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    glPixelZoom(4.0f, 4.0f);
+    draw_at(4, 100, 6, 1, out);
+    glPixelZoom(1.0f, 1.0f);
+}
