@@ -3,11 +3,15 @@
 use super::Gl;
 use crate::enums as gl;
 use crate::error::GlError;
+use crate::objects::list::Command;
 use crate::pipeline::accum::{self, AccumOp, AccumTargets};
 use crate::types::*;
 
 impl Gl {
     pub fn clear_accum(&mut self, red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::ClearAccum([red, green, blue, alpha]));
+        }
         if self.reject_in_begin_end("glClearAccum") {
             return;
         }
@@ -17,6 +21,9 @@ impl Gl {
     /// `glAccum`: the operation applies to the pixels of the scissor box (or the whole
     /// window); `GL_INVALID_OPERATION` without an accumulation buffer.
     pub fn accum(&mut self, op: GLenum, value: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Accum(op, value));
+        }
         if self.reject_in_begin_end("glAccum") {
             return;
         }

@@ -100,6 +100,20 @@ impl Scratch {
     }
 }
 
+/// One element of every array (`None`: the array is disabled), as `glArrayElement`
+/// fetches it.
+struct Element {
+    edge: Option<[f32; 4]>,
+    texcoords: [Option<[f32; 4]>; MAX_TEXTURE_UNITS],
+    color: Option<[f32; 4]>,
+    secondary: Option<[f32; 4]>,
+    fog: Option<[f32; 4]>,
+    index: Option<[f32; 4]>,
+    normal: Option<[f32; 4]>,
+    generic: [Option<[f32; 4]>; MAX_VERTEX_ATTRIBS],
+    vertex: Option<[f32; 4]>,
+}
+
 /// Reads one element from the start of a byte slice as four floats, the missing
 /// components (0, 0, 0, 1).
 type Fetch = fn(&[u8]) -> [f32; 4];
@@ -403,6 +417,45 @@ impl Gl {
         Ok(())
     }
 
+    /// While a list is compiled: the runs of the scratch index list as the commands
+    /// they are equivalent to (GL 2.1 §2.8), `glBegin(mode)`, a `glArrayElement` per
+    /// index, `glEnd`, recorded with the arrays' values (§5.4: arrays are dereferenced
+    /// at compile time).
+    ///
+    /// # Safety
+    /// As [`draw_runs`](Self::draw_runs).
+    unsafe fn compile_runs(&mut self, call: &'static str, mode: GLenum) -> GlResult {
+        let Some(max) = self.array_scratch.indices.iter().copied().max() else { return Ok(()) };
+        if self.position_array().is_none() {
+            return Ok(());
+        }
+        // SAFETY: the caller's contract.
+        unsafe { self.check_arrays(call, max) }?;
+        let indices = std::mem::take(&mut self.array_scratch.indices);
+        let runs = std::mem::take(&mut self.array_scratch.runs);
+        let mut r = Ok(());
+        for run in &runs {
+            self.begin(mode);
+            for &i in &indices[run.clone()] {
+                // SAFETY: the caller's contract.
+                match unsafe { self.fetch_element(call, i) } {
+                    Ok(element) => self.apply_element(element),
+                    Err(e) => {
+                        r = Err(e);
+                        break;
+                    }
+                }
+            }
+            self.end();
+            if r.is_err() {
+                break;
+            }
+        }
+        self.array_scratch.indices = indices;
+        self.array_scratch.runs = runs;
+        r
+    }
+
     /// Fills the array batch with the vertices of `indices[run]`, or with the cached
     /// run's distinct vertices.
     ///
@@ -479,9 +532,10 @@ impl Gl {
         first: &[GLint],
         count: &[GLsizei],
     ) {
-        if self.reject_in_begin_end(call) {
+        if !self.lists.recording && self.reject_in_begin_end(call) {
             return;
         }
+        let mode_enum = mode;
         self.clear_runs();
         self.array_scratch.indexed = false;
         let r = (|| {
@@ -516,9 +570,15 @@ impl Gl {
                 self.array_scratch.runs.push(start..start + count);
             }
             // SAFETY: the caller's contract.
-            unsafe { self.draw_runs(call, mode) }
+            if self.lists.recording {
+                unsafe { self.compile_runs(call, mode_enum) }
+            } else {
+                unsafe { self.draw_runs(call, mode) }
+            }
         })();
-        self.record(r)
+        if let Err(e) = r {
+            self.fail(e)
+        }
     }
 
     /// `glDrawElements` (GL 2.1 §2.8): `count` indices of `ty` (`GL_UNSIGNED_BYTE`,
@@ -549,9 +609,9 @@ impl Gl {
         indices: usize,
     ) {
         const CALL: &str = "glDrawRangeElements";
-        if !self.in_begin_end() && end < start {
+        if (self.lists.recording || !self.in_begin_end()) && end < start {
             let e = GlError::invalid_value(CALL, format!("end {end} is below start {start}"));
-            return self.errors.record(e);
+            return self.fail(e);
         }
         // SAFETY: the caller's contract.
         unsafe { self.multi_draw_elements_named(CALL, mode, &[count], ty, &[indices]) }
@@ -580,9 +640,10 @@ impl Gl {
         ty: GLenum,
         indices: &[usize],
     ) {
-        if self.reject_in_begin_end(call) {
+        if !self.lists.recording && self.reject_in_begin_end(call) {
             return;
         }
+        let mode_enum = mode;
         self.clear_runs();
         self.array_scratch.indexed = true;
         let r = (|| {
@@ -596,9 +657,15 @@ impl Gl {
                 unsafe { self.push_elements(call, c as usize, ty, at) }?;
             }
             // SAFETY: the caller's contract.
-            unsafe { self.draw_runs(call, mode) }
+            if self.lists.recording {
+                unsafe { self.compile_runs(call, mode_enum) }
+            } else {
+                unsafe { self.draw_runs(call, mode) }
+            }
         })();
-        self.record(r)
+        if let Err(e) = r {
+            self.fail(e)
+        }
     }
 
     /// `glArrayElement` (GL 2.1 §2.8): element `i` of every enabled array, as the
@@ -612,9 +679,20 @@ impl Gl {
     pub unsafe fn array_element(&mut self, i: GLint) {
         const CALL: &str = "glArrayElement";
         if i < 0 {
-            return self.errors.record(GlError::invalid_value(CALL, format!("i = {i} is negative")));
+            return self.fail(GlError::invalid_value(CALL, format!("i = {i} is negative")));
         }
-        let i = i as u32;
+        // SAFETY: the caller's contract.
+        match unsafe { self.fetch_element(CALL, i as u32) } {
+            Ok(element) => self.apply_element(element),
+            Err(e) => self.fail(e),
+        }
+    }
+
+    /// Element `i` of every enabled array (see [`array_element`](Self::array_element)).
+    ///
+    /// # Safety
+    /// Every enabled array in client memory must be valid for element `i`.
+    unsafe fn fetch_element(&self, call: &'static str, i: u32) -> GlResult<Element> {
         let a = &self.state.arrays;
         // SAFETY: the caller's contract.
         let get = |p: &ArrayPointer| -> GlResult<Option<[f32; 4]>> {
@@ -622,30 +700,30 @@ impl Gl {
                 return Ok(None);
             }
             let fetch = fetcher(p);
-            unsafe { with_array_bytes(CALL, p, i, |bytes| Some(fetch(&bytes[i as usize * p.step()..]))) }
+            unsafe { with_array_bytes(call, p, i, |bytes| Some(fetch(&bytes[i as usize * p.step()..]))) }
         };
-        let r = (|| {
-            let edge = get(&a.edge_flag)?;
-            let mut texcoords = [None; MAX_TEXTURE_UNITS];
-            for (t, p) in texcoords.iter_mut().zip(&a.texcoords) {
-                *t = get(p)?;
-            }
-            let (color, secondary) = (get(&a.color)?, get(&a.secondary_color)?);
-            let (fog, index, normal) = (get(&a.fog_coord)?, get(&a.index)?, get(&a.normal)?);
-            let mut generic = [None; MAX_VERTEX_ATTRIBS];
-            for (g, p) in generic.iter_mut().zip(&a.generic).skip(1) {
-                *g = get(p)?;
-            }
-            let vertex = match get(&a.generic[0])? {
-                Some(v) => Some(v),
-                None => get(&a.vertex)?,
-            };
-            Ok((edge, texcoords, color, secondary, fog, index, normal, generic, vertex))
-        })();
-        let (edge, texcoords, color, secondary, fog, index, normal, generic, vertex) = match r {
-            Ok(values) => values,
-            Err(e) => return self.errors.record(e),
+        let edge = get(&a.edge_flag)?;
+        let mut texcoords = [None; MAX_TEXTURE_UNITS];
+        for (t, p) in texcoords.iter_mut().zip(&a.texcoords) {
+            *t = get(p)?;
+        }
+        let (color, secondary) = (get(&a.color)?, get(&a.secondary_color)?);
+        let (fog, index, normal) = (get(&a.fog_coord)?, get(&a.index)?, get(&a.normal)?);
+        let mut generic = [None; MAX_VERTEX_ATTRIBS];
+        for (g, p) in generic.iter_mut().zip(&a.generic).skip(1) {
+            *g = get(p)?;
+        }
+        let vertex = match get(&a.generic[0])? {
+            Some(v) => Some(v),
+            None => get(&a.vertex)?,
         };
+        Ok(Element { edge, texcoords, color, secondary, fog, index, normal, generic, vertex })
+    }
+
+    /// Issues the commands `glArrayElement` is equivalent to, for one fetched element
+    /// (while a list is compiled, they are what the list records: GL 2.1 §5.4).
+    fn apply_element(&mut self, element: Element) {
+        let Element { edge, texcoords, color, secondary, fog, index, normal, generic, vertex } = element;
         if let Some([e, ..]) = edge {
             self.edge_flag((e != 0.0) as GLboolean);
         }

@@ -16,6 +16,7 @@ use super::Gl;
 use super::get::StateValue;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::Command;
 use crate::state::arrays::{ArrayKind, ArrayPointer, ArraySource, ComponentType, MAX_VERTEX_ATTRIBS};
 use crate::state::arrays::{SavedArrays, VaoSlot};
 use crate::state::enable::MAX_TEXTURE_UNITS;
@@ -539,6 +540,9 @@ impl Gl {
     /// the vertex: `glVertex4f`. The others set the current generic attribute (read by
     /// vertex programs, which arrive later).
     pub fn vertex_attrib4f(&mut self, index: GLuint, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::VertexAttrib(index, [x, y, z, w]));
+        }
         const CALL: &str = "glVertexAttrib";
         match checked_attrib_index(CALL, index) {
             Ok(0) => self.vertex4f(x, y, z, w),

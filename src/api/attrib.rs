@@ -5,6 +5,7 @@
 use super::Gl;
 use crate::enums as gl;
 use crate::error::GlError;
+use crate::objects::list::Command;
 use crate::state::attrib::{
     self, MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH, SavedAttrib, SavedClientAttrib,
 };
@@ -12,6 +13,9 @@ use crate::types::GLbitfield;
 
 impl Gl {
     pub fn push_attrib(&mut self, mask: GLbitfield) {
+        if self.lists.recording {
+            return self.compile(Command::PushAttrib(mask));
+        }
         if self.reject_in_begin_end("glPushAttrib") {
             return Default::default();
         }
@@ -43,11 +47,15 @@ impl Gl {
             point: has(gl::POINT_BIT).then_some(s.point),
             polygon: has(gl::POLYGON_BIT).then_some(s.polygon),
             polygon_stipple: has(gl::POLYGON_STIPPLE_BIT).then_some(s.polygon_stipple),
+            list_base: has(gl::LIST_BIT).then_some(s.list_base),
         };
         self.state.attrib_stack.push(saved);
     }
 
     pub fn pop_attrib(&mut self) {
+        if self.lists.recording {
+            return self.compile(Command::PopAttrib);
+        }
         if self.reject_in_begin_end("glPopAttrib") {
             return Default::default();
         }
@@ -108,6 +116,9 @@ impl Gl {
         }
         if let Some(v) = saved.polygon_stipple {
             s.polygon_stipple = v;
+        }
+        if let Some(v) = saved.list_base {
+            s.list_base = v;
         }
     }
 

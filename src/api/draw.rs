@@ -19,8 +19,8 @@ use glam::Vec4;
 use std::sync::Arc;
 
 /// Which vertex batch a draw draws.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Batch {
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Batch<'a> {
     /// `glBegin` … `glEnd`'s.
     Immediate,
     /// An array draw's, vertex by vertex.
@@ -28,6 +28,8 @@ pub(crate) enum Batch {
     /// An indexed array draw's distinct vertices, assembled through its element list
     /// (`array_draw::Scratch::elements`).
     ArrayElements,
+    /// A display list's stored batch, drawn as compiled (`lists.rs`).
+    Stored(&'a crate::pipeline::vertex::VertexBatch),
 }
 
 impl Gl {
@@ -118,7 +120,7 @@ impl Gl {
 
     /// Draws the immediate-mode batch, or the batch an array draw fetched
     /// (`array_draw.rs`).
-    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, batch: Batch) {
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, batch: Batch<'_>) {
         let state = self.draw_state(mode);
         if !state.has_effect() {
             return;
@@ -128,6 +130,7 @@ impl Gl {
             Batch::Immediate => (&self.immediate_vertices, None),
             Batch::Arrays => (&self.array_vertices, None),
             Batch::ArrayElements => (&self.array_vertices, Some(self.array_scratch.elements())),
+            Batch::Stored(vertices) => (vertices, None),
         };
         let scratch = &mut self.draw_scratch;
         match self.raster_backend {

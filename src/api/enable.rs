@@ -3,6 +3,7 @@
 
 use super::Gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::Command;
 use crate::state::{Cap, UnitCap};
 use crate::types::{GLboolean, GLenum};
 
@@ -32,6 +33,9 @@ impl Gl {
     }
 
     pub fn enable(&mut self, cap: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::Enable(cap));
+        }
         if self.reject_in_begin_end("glEnable") {
             return Default::default();
         }
@@ -44,6 +48,9 @@ impl Gl {
     }
 
     pub fn disable(&mut self, cap: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::Disable(cap));
+        }
         if self.reject_in_begin_end("glDisable") {
             return Default::default();
         }

@@ -17,6 +17,7 @@ use super::StateValue;
 use super::params::Values;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::Command;
 use crate::pipeline::fragment::{Fog, FogEquation};
 use crate::state::Cap;
 use crate::state::fog::{FogCoordSource, FogMode};
@@ -102,21 +103,33 @@ impl FogCoordSource {
 
 impl Gl {
     pub fn fogf(&mut self, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Fogf(pname, param));
+        }
         self.fog_scalar("glFogf", pname, Values::Floats(&[param]))
     }
 
     pub fn fogi(&mut self, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::Fogi(pname, param));
+        }
         self.fog_scalar("glFogi", pname, Values::Ints(&[param]))
     }
 
     /// `params` holds [`Gl::fog_parameter_len`]`(pname)` values (4 for `GL_FOG_COLOR`,
     /// else 1).
     pub fn fogfv(&mut self, pname: GLenum, params: &[GLfloat]) {
+        if self.lists.recording {
+            return self.compile(Command::Fogfv(pname, params.into()));
+        }
         self.fog("glFogfv", pname, Values::Floats(params))
     }
 
     /// As [`Gl::fogfv`]; a colour's integers are signed normalized.
     pub fn fogiv(&mut self, pname: GLenum, params: &[GLint]) {
+        if self.lists.recording {
+            return self.compile(Command::Fogiv(pname, params.into()));
+        }
         self.fog("glFogiv", pname, Values::Ints(params))
     }
 

@@ -13,6 +13,7 @@ use super::Gl;
 use super::StateValue;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::Command;
 use crate::pipeline::fragment::to_unorm8;
 use crate::pipeline::fragment_ops::{AlphaTest, Blend, ColorOp, DepthTest, FragmentOps, StencilFaceOps};
 use crate::state::Cap;
@@ -39,6 +40,9 @@ fn decode_factor(call: &'static str, arg: &'static str, value: GLenum, dst: bool
 impl Gl {
     /// GL 2.1 §4.1.4: the alpha test function and reference (clamped to [0, 1]).
     pub fn alpha_func(&mut self, func: GLenum, reference: GLclampf) {
+        if self.lists.recording {
+            return self.compile(Command::AlphaFunc(func, reference));
+        }
         if self.reject_in_begin_end("glAlphaFunc") {
             return Default::default();
         }
@@ -51,6 +55,9 @@ impl Gl {
 
     /// GL 2.1 §4.1.5: the stencil function of both faces.
     pub fn stencil_func(&mut self, func: GLenum, reference: GLint, mask: GLuint) {
+        if self.lists.recording {
+            return self.compile(Command::StencilFunc(func, reference, mask));
+        }
         if self.reject_in_begin_end("glStencilFunc") {
             return Default::default();
         }
@@ -60,6 +67,9 @@ impl Gl {
 
     /// GL 2.0 §4.1.5: the stencil function of the front, back or both faces.
     pub fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: GLint, mask: GLuint) {
+        if self.lists.recording {
+            return self.compile(Command::StencilFuncSeparate(face, func, reference, mask));
+        }
         if self.reject_in_begin_end("glStencilFuncSeparate") {
             return Default::default();
         }
@@ -87,6 +97,9 @@ impl Gl {
 
     /// GL 2.1 §4.1.5: the stencil operations of both faces.
     pub fn stencil_op(&mut self, fail: GLenum, zfail: GLenum, zpass: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::StencilOp([fail, zfail, zpass]));
+        }
         if self.reject_in_begin_end("glStencilOp") {
             return Default::default();
         }
@@ -96,6 +109,9 @@ impl Gl {
 
     /// GL 2.0 §4.1.5: the stencil operations of the front, back or both faces.
     pub fn stencil_op_separate(&mut self, face: GLenum, fail: GLenum, zfail: GLenum, zpass: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::StencilOpSeparate([face, fail, zfail, zpass]));
+        }
         if self.reject_in_begin_end("glStencilOpSeparate") {
             return Default::default();
         }
@@ -125,6 +141,9 @@ impl Gl {
 
     /// GL 2.1 §4.1.6.
     pub fn depth_func(&mut self, func: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::DepthFunc(func));
+        }
         if self.reject_in_begin_end("glDepthFunc") {
             return Default::default();
         }
@@ -134,6 +153,9 @@ impl Gl {
 
     /// GL 2.1 §4.1.8: one pair of factors for colour and alpha.
     pub fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::BlendFunc(sfactor, dfactor));
+        }
         if self.reject_in_begin_end("glBlendFunc") {
             return Default::default();
         }
@@ -149,6 +171,9 @@ impl Gl {
         src_alpha: GLenum,
         dst_alpha: GLenum,
     ) {
+        if self.lists.recording {
+            return self.compile(Command::BlendFuncSeparate([src_rgb, dst_rgb, src_alpha, dst_alpha]));
+        }
         if self.reject_in_begin_end("glBlendFuncSeparate") {
             return Default::default();
         }
@@ -168,6 +193,9 @@ impl Gl {
 
     /// GL 2.1 §4.1.8: one equation for colour and alpha.
     pub fn blend_equation(&mut self, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::BlendEquation(mode));
+        }
         if self.reject_in_begin_end("glBlendEquation") {
             return Default::default();
         }
@@ -180,6 +208,9 @@ impl Gl {
 
     /// GL 2.0 §4.1.8: separate colour and alpha equations.
     pub fn blend_equation_separate(&mut self, mode_rgb: GLenum, mode_alpha: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::BlendEquationSeparate(mode_rgb, mode_alpha));
+        }
         if self.reject_in_begin_end("glBlendEquationSeparate") {
             return Default::default();
         }
@@ -195,6 +226,9 @@ impl Gl {
 
     /// GL 2.1 §4.1.8: the constant colour, each component clamped to [0, 1].
     pub fn blend_color(&mut self, red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+        if self.lists.recording {
+            return self.compile(Command::BlendColor([red, green, blue, alpha]));
+        }
         if self.reject_in_begin_end("glBlendColor") {
             return Default::default();
         }
@@ -203,6 +237,9 @@ impl Gl {
 
     /// GL 2.1 §4.1.10.
     pub fn logic_op(&mut self, opcode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::LogicOp(opcode));
+        }
         if self.reject_in_begin_end("glLogicOp") {
             return Default::default();
         }

@@ -6,6 +6,7 @@
 use super::Gl;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult, non_negative_size};
+use crate::objects::list::Command;
 use crate::pipeline::accum::to_snorm16;
 use crate::pipeline::clear::{self, ClearOp, ColorClear, PixelRect, StencilClear};
 use crate::pipeline::fragment::to_unorm8;
@@ -15,6 +16,9 @@ use crate::types::*;
 
 impl Gl {
     pub fn clear_color(&mut self, red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+        if self.lists.recording {
+            return self.compile(Command::ClearColor([red, green, blue, alpha]));
+        }
         if self.reject_in_begin_end("glClearColor") {
             return Default::default();
         }
@@ -23,6 +27,9 @@ impl Gl {
     }
 
     pub fn clear_depth(&mut self, depth: GLclampd) {
+        if self.lists.recording {
+            return self.compile(Command::ClearDepth(depth));
+        }
         if self.reject_in_begin_end("glClearDepth") {
             return Default::default();
         }
@@ -30,6 +37,9 @@ impl Gl {
     }
 
     pub fn clear_stencil(&mut self, s: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::ClearStencil(s));
+        }
         if self.reject_in_begin_end("glClearStencil") {
             return Default::default();
         }
@@ -37,6 +47,9 @@ impl Gl {
     }
 
     pub fn color_mask(&mut self, red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
+        if self.lists.recording {
+            return self.compile(Command::ColorMask([red, green, blue, alpha]));
+        }
         if self.reject_in_begin_end("glColorMask") {
             return Default::default();
         }
@@ -44,6 +57,9 @@ impl Gl {
     }
 
     pub fn depth_mask(&mut self, flag: GLboolean) {
+        if self.lists.recording {
+            return self.compile(Command::DepthMask(flag));
+        }
         if self.reject_in_begin_end("glDepthMask") {
             return Default::default();
         }
@@ -51,6 +67,9 @@ impl Gl {
     }
 
     pub fn stencil_mask(&mut self, mask: GLuint) {
+        if self.lists.recording {
+            return self.compile(Command::StencilMask(mask));
+        }
         if self.reject_in_begin_end("glStencilMask") {
             return Default::default();
         }
@@ -59,6 +78,9 @@ impl Gl {
 
     /// GL 2.0 §4.2.2: the stencil write mask of front faces, back faces, or both.
     pub fn stencil_mask_separate(&mut self, face: GLenum, mask: GLuint) {
+        if self.lists.recording {
+            return self.compile(Command::StencilMaskSeparate(face, mask));
+        }
         if self.reject_in_begin_end("glStencilMaskSeparate") {
             return Default::default();
         }
@@ -74,6 +96,9 @@ impl Gl {
     }
 
     pub fn viewport(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+        if self.lists.recording {
+            return self.compile(Command::Viewport([x, y, width, height]));
+        }
         if self.reject_in_begin_end("glViewport") {
             return Default::default();
         }
@@ -89,6 +114,9 @@ impl Gl {
     }
 
     pub fn depth_range(&mut self, near: GLclampd, far: GLclampd) {
+        if self.lists.recording {
+            return self.compile(Command::DepthRange(near, far));
+        }
         if self.reject_in_begin_end("glDepthRange") {
             return Default::default();
         }
@@ -99,6 +127,9 @@ impl Gl {
     }
 
     pub fn scissor(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+        if self.lists.recording {
+            return self.compile(Command::Scissor([x, y, width, height]));
+        }
         if self.reject_in_begin_end("glScissor") {
             return Default::default();
         }
@@ -147,6 +178,9 @@ impl Gl {
     }
 
     pub fn draw_buffer(&mut self, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::DrawBuffer(mode));
+        }
         if self.reject_in_begin_end("glDrawBuffer") {
             return Default::default();
         }
@@ -156,6 +190,9 @@ impl Gl {
     }
 
     pub fn read_buffer(&mut self, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::ReadBuffer(mode));
+        }
         if self.reject_in_begin_end("glReadBuffer") {
             return Default::default();
         }
@@ -208,6 +245,9 @@ impl Gl {
     }
 
     pub fn clear(&mut self, mask: GLbitfield) {
+        if self.lists.recording {
+            return self.compile(Command::Clear(mask));
+        }
         if self.reject_in_begin_end("glClear") {
             return Default::default();
         }

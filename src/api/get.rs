@@ -11,6 +11,7 @@
 use super::Gl;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::Command;
 use crate::pipeline::framebuffer::MAX_DIMENSION;
 use crate::state::attrib::{MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH};
 use crate::state::enable::{MAX_CLIP_PLANES, MAX_LIGHTS};
@@ -271,6 +272,7 @@ impl Gl {
             p if let Some(v) = self.query_raster_pos(p) => v,
             p if let Some(v) = self.query_pixel_rect(p) => v,
             p if let Some(v) = self.query_pixel_map(p) => v,
+            p if let Some(v) = self.query_lists(p) => v,
             p => match (PixelStoreParam::decode(p), self.capability(p)) {
                 (Some((PixelDirection::Pack, param)), _) => pixel_store_value(&s.pixel_store.pack, param),
                 (Some((PixelDirection::Unpack, param)), _) => pixel_store_value(&s.pixel_store.unpack, param),
@@ -347,6 +349,9 @@ impl Gl {
     }
 
     pub fn hint(&mut self, target: GLenum, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::Hint(target, mode));
+        }
         if self.reject_in_begin_end("glHint") {
             return Default::default();
         }

@@ -13,6 +13,7 @@
 use super::Gl;
 use crate::enums as gl;
 use crate::error::GlError;
+use crate::objects::list::Command;
 use crate::pipeline::assembly::PrimitiveMode;
 use crate::pipeline::vertex::AttributeValue;
 use crate::state::ShadeModel;
@@ -68,6 +69,9 @@ impl Gl {
     }
 
     pub fn begin(&mut self, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::Begin(mode));
+        }
         if self.reject_in_begin_end("glBegin") {
             return;
         }
@@ -83,6 +87,9 @@ impl Gl {
     }
 
     pub fn end(&mut self) {
+        if self.lists.recording {
+            return self.compile(Command::End);
+        }
         let Some(mode) = self.begin_mode.take() else {
             return self.errors.record(GlError::invalid_operation("glEnd", "no glBegin before it"));
         };
@@ -93,6 +100,9 @@ impl Gl {
     /// vertex has no effect (§2.6.3 leaves it undefined; Mesa ignores it too).
     #[inline]
     pub fn vertex4f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Vertex([x, y, z, w]));
+        }
         if self.begin_mode.is_none() {
             return;
         }
@@ -127,6 +137,9 @@ impl Gl {
     }
 
     pub fn color4f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Color([r, g, b, a]));
+        }
         if !self.batch_may_change("glColor", AttributeValue::Color([r, g, b, a])) {
             return;
         }
@@ -138,6 +151,9 @@ impl Gl {
     /// `glSecondaryColor3f` (GL 1.4): alpha stays 1... as the spec's current secondary
     /// colour has no settable alpha.
     pub fn secondary_color3f(&mut self, r: GLfloat, g: GLfloat, b: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::SecondaryColor([r, g, b]));
+        }
         let color = [r, g, b, 1.0];
         if self.batch_may_change("glSecondaryColor", AttributeValue::SecondaryColor(color)) {
             self.state.current.secondary_color = color;
@@ -146,12 +162,18 @@ impl Gl {
 
     #[inline]
     pub fn normal3f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Normal([x, y, z]));
+        }
         if self.batch_may_change("glNormal", AttributeValue::Normal([x, y, z])) {
             self.state.current.normal = [x, y, z];
         }
     }
 
     pub fn tex_coord4f(&mut self, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::TexCoord([s, t, r, q]));
+        }
         if self.batch_may_change("glTexCoord", AttributeValue::TexCoord(0, [s, t, r, q])) {
             self.state.current.texcoords[0] = [s, t, r, q];
         }
@@ -159,6 +181,9 @@ impl Gl {
 
     /// `glMultiTexCoord4f` (GL 1.3): `target` is `GL_TEXTUREi`, i < the coordinate sets.
     pub fn multi_tex_coord4f(&mut self, target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::MultiTexCoord(target, [s, t, r, q]));
+        }
         let unit = target.wrapping_sub(gl::TEXTURE0) as usize;
         if unit >= MAX_TEXTURE_UNITS {
             return self.errors.record(GlError::invalid_enum("glMultiTexCoord", "target", target));
@@ -169,12 +194,18 @@ impl Gl {
     }
 
     pub fn fog_coordf(&mut self, coord: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::FogCoord(coord));
+        }
         if self.batch_may_change("glFogCoord", AttributeValue::FogCoord(coord)) {
             self.state.current.fog_coord = coord;
         }
     }
 
     pub fn edge_flag(&mut self, flag: GLboolean) {
+        if self.lists.recording {
+            return self.compile(Command::EdgeFlag(flag));
+        }
         if self.batch_may_change("glEdgeFlag", AttributeValue::EdgeFlag(flag != 0)) {
             self.state.current.edge_flag = flag != 0;
         }
@@ -182,11 +213,17 @@ impl Gl {
 
     /// `glIndexf`: stored (colour index mode is not offered, so it never draws).
     pub fn indexf(&mut self, c: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Index(c));
+        }
         self.state.current.index = c;
     }
 
     /// `glRectf` (§2.10): a `GL_POLYGON` of (x1,y1), (x2,y1), (x2,y2), (x1,y2) at z = 0.
     pub fn rectf(&mut self, x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Rect([x1, y1, x2, y2]));
+        }
         if self.reject_in_begin_end("glRect") {
             return;
         }
@@ -199,6 +236,9 @@ impl Gl {
     }
 
     pub fn shade_model(&mut self, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::ShadeModel(mode));
+        }
         if self.reject_in_begin_end("glShadeModel") {
             return;
         }

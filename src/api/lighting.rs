@@ -27,6 +27,7 @@ use super::StateValue;
 use super::params::Values;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::Command;
 use crate::pipeline::lighting::Lighting;
 use crate::state::Cap;
 use crate::state::lighting::{
@@ -203,20 +204,32 @@ impl Gl {
     // ---- glLight (GL 2.1 §2.14.2) -----------------------------------------------------
 
     pub fn lightf(&mut self, light: GLenum, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Lightf(light, pname, param));
+        }
         self.light_scalar("glLightf", light, pname, Values::Floats(&[param]))
     }
 
     pub fn lighti(&mut self, light: GLenum, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::Lighti(light, pname, param));
+        }
         self.light_scalar("glLighti", light, pname, Values::Ints(&[param]))
     }
 
     /// `params` holds [`Gl::light_len`]`(pname)` values.
     pub fn lightfv(&mut self, light: GLenum, pname: GLenum, params: &[GLfloat]) {
+        if self.lists.recording {
+            return self.compile(Command::Lightfv(light, pname, params.into()));
+        }
         self.light("glLightfv", light, pname, Values::Floats(params))
     }
 
     /// As [`Gl::lightfv`]; colours convert from integers linearly (§2.1.2).
     pub fn lightiv(&mut self, light: GLenum, pname: GLenum, params: &[GLint]) {
+        if self.lists.recording {
+            return self.compile(Command::Lightiv(light, pname, params.into()));
+        }
         self.light("glLightiv", light, pname, Values::Ints(params))
     }
 
@@ -328,20 +341,32 @@ impl Gl {
     // ---- glMaterial (GL 2.1 §2.14.2) --------------------------------------------------
 
     pub fn materialf(&mut self, face: GLenum, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::Materialf(face, pname, param));
+        }
         self.material_scalar("glMaterialf", face, pname, Values::Floats(&[param]))
     }
 
     pub fn materiali(&mut self, face: GLenum, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::Materiali(face, pname, param));
+        }
         self.material_scalar("glMateriali", face, pname, Values::Ints(&[param]))
     }
 
     /// `params` holds [`Gl::material_len`]`(pname)` values.
     pub fn materialfv(&mut self, face: GLenum, pname: GLenum, params: &[GLfloat]) {
+        if self.lists.recording {
+            return self.compile(Command::Materialfv(face, pname, params.into()));
+        }
         self.material("glMaterialfv", face, pname, Values::Floats(params))
     }
 
     /// As [`Gl::materialfv`]; colours convert from integers linearly (§2.1.2).
     pub fn materialiv(&mut self, face: GLenum, pname: GLenum, params: &[GLint]) {
+        if self.lists.recording {
+            return self.compile(Command::Materialiv(face, pname, params.into()));
+        }
         self.material("glMaterialiv", face, pname, Values::Ints(params))
     }
 
@@ -436,19 +461,31 @@ impl Gl {
     // ---- glLightModel, glColorMaterial (GL 2.1 §2.14.2–§2.14.3) ----------------------
 
     pub fn light_modelf(&mut self, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::LightModelf(pname, param));
+        }
         self.light_model_scalar("glLightModelf", pname, Values::Floats(&[param]))
     }
 
     pub fn light_modeli(&mut self, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::LightModeli(pname, param));
+        }
         self.light_model_scalar("glLightModeli", pname, Values::Ints(&[param]))
     }
 
     /// `params` holds [`Gl::light_model_len`]`(pname)` values.
     pub fn light_modelfv(&mut self, pname: GLenum, params: &[GLfloat]) {
+        if self.lists.recording {
+            return self.compile(Command::LightModelfv(pname, params.into()));
+        }
         self.light_model("glLightModelfv", pname, Values::Floats(params))
     }
 
     pub fn light_modeliv(&mut self, pname: GLenum, params: &[GLint]) {
+        if self.lists.recording {
+            return self.compile(Command::LightModeliv(pname, params.into()));
+        }
         self.light_model("glLightModeliv", pname, Values::Ints(params))
     }
 
@@ -492,6 +529,9 @@ impl Gl {
     /// GL 2.1 §2.14.3: which face's which parameters track the current colour. With
     /// `GL_COLOR_MATERIAL` enabled they take it at once.
     pub fn color_material(&mut self, face: GLenum, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::ColorMaterial(face, mode));
+        }
         if self.reject_in_begin_end("glColorMaterial") {
             return;
         }

@@ -21,6 +21,7 @@ use super::StateValue;
 use super::params::Values;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::Command;
 use crate::pipeline::raster::line::{LineStyle, Stipple};
 use crate::pipeline::raster::point::{self, PointStyle};
 use crate::pipeline::vertex::PointAttenuation;
@@ -83,6 +84,9 @@ fn origin_enum(origin: SpriteCoordOrigin) -> GLenum {
 impl Gl {
     /// GL 2.1 §3.4.2: the width of lines.
     pub fn line_width(&mut self, width: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::LineWidth(width));
+        }
         if self.reject_in_begin_end("glLineWidth") {
             return Default::default();
         }
@@ -96,6 +100,9 @@ impl Gl {
 
     /// GL 2.1 §3.4.2: the stipple pattern (bit 0 first) and its repeat factor.
     pub fn line_stipple(&mut self, factor: GLint, pattern: GLushort) {
+        if self.lists.recording {
+            return self.compile(Command::LineStipple(factor, pattern));
+        }
         if self.reject_in_begin_end("glLineStipple") {
             return Default::default();
         }
@@ -105,6 +112,9 @@ impl Gl {
 
     /// GL 2.1 §3.3: the size of points.
     pub fn point_size(&mut self, size: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::PointSize(size));
+        }
         if self.reject_in_begin_end("glPointSize") {
             return Default::default();
         }
@@ -117,22 +127,34 @@ impl Gl {
     }
 
     pub fn point_parameterf(&mut self, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::PointParameterf(pname, param));
+        }
         self.point_parameter_scalar("glPointParameterf", pname, Values::Floats(&[param]))
     }
 
     pub fn point_parameteri(&mut self, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::PointParameteri(pname, param));
+        }
         self.point_parameter_scalar("glPointParameteri", pname, Values::Ints(&[param]))
     }
 
     /// `params` holds [`Gl::point_parameter_len`]`(pname)` values (3 for
     /// `GL_POINT_DISTANCE_ATTENUATION`, else 1).
     pub fn point_parameterfv(&mut self, pname: GLenum, params: &[GLfloat]) {
+        if self.lists.recording {
+            return self.compile(Command::PointParameterfv(pname, params.into()));
+        }
         self.point_parameter("glPointParameterfv", pname, Values::Floats(params))
     }
 
     /// As [`Gl::point_parameterfv`], integers converted to float (the origin read as an
     /// enum).
     pub fn point_parameteriv(&mut self, pname: GLenum, params: &[GLint]) {
+        if self.lists.recording {
+            return self.compile(Command::PointParameteriv(pname, params.into()));
+        }
         self.point_parameter("glPointParameteriv", pname, Values::Ints(params))
     }
 

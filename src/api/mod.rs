@@ -21,6 +21,7 @@ mod get;
 pub mod immediate;
 mod lighting;
 mod line_point;
+mod lists;
 mod matrix;
 mod params;
 mod pixel_map;
@@ -71,6 +72,8 @@ pub struct Gl {
     pub(crate) bins: Bins,
     /// Rows unpacked or copied by `glDrawPixels` / `glCopyPixels`; kept for its capacity.
     pub(crate) pixel_scratch: crate::pipeline::pixel_rect::Scratch,
+    /// The display list being defined and the lists executing (`lists.rs`).
+    pub(crate) lists: lists::ListState,
 }
 
 impl Gl {
@@ -98,6 +101,7 @@ impl Gl {
             raster_backend,
             bins: Bins::with_threads(render_threads),
             pixel_scratch: Default::default(),
+            lists: Default::default(),
         }
     }
 

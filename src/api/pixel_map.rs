@@ -24,6 +24,7 @@ use super::{Gl, StateValue};
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
 use crate::objects::buffer::Buffer;
+use crate::objects::list::{Command, PixelMapCommand, PixelMapType};
 use crate::objects::lock;
 use crate::state::pixel_transfer::{MAX_PIXEL_MAP_TABLE, PixelMapName};
 use crate::types::*;
@@ -33,6 +34,8 @@ use std::sync::Arc;
 pub trait MapValue: bytemuck::Pod + Default {
     const SET: &'static str;
     const GET: &'static str;
+    /// The type as a display list stores it.
+    const LIST_TYPE: PixelMapType;
     /// A colour component given as this type (table 2.9), before clamping.
     fn color(self) -> f32;
     /// A colour index (I_TO_I).
@@ -48,6 +51,7 @@ pub trait MapValue: bytemuck::Pod + Default {
 impl MapValue for GLfloat {
     const SET: &'static str = "glPixelMapfv";
     const GET: &'static str = "glGetPixelMapfv";
+    const LIST_TYPE: PixelMapType = PixelMapType::Float;
     fn color(self) -> f32 {
         self
     }
@@ -69,6 +73,7 @@ impl MapValue for GLfloat {
 impl MapValue for GLuint {
     const SET: &'static str = "glPixelMapuiv";
     const GET: &'static str = "glGetPixelMapuiv";
+    const LIST_TYPE: PixelMapType = PixelMapType::UnsignedInt;
     fn color(self) -> f32 {
         (self as f64 / u32::MAX as f64) as f32
     }
@@ -89,6 +94,7 @@ impl MapValue for GLuint {
 impl MapValue for GLushort {
     const SET: &'static str = "glPixelMapusv";
     const GET: &'static str = "glGetPixelMapusv";
+    const LIST_TYPE: PixelMapType = PixelMapType::UnsignedShort;
     fn color(self) -> f32 {
         self as f32 / u16::MAX as f32
     }
@@ -191,6 +197,23 @@ impl Gl {
     }
 
     fn pixel_map_from<T: MapValue>(&mut self, map: GLenum, mapsize: GLsizei, source: MapSource<'_, T>) {
+        if self.lists.recording {
+            // GL 2.1 §5.4: the values are read when the command is compiled.
+            let n = mapsize.clamp(0, 256) as usize;
+            let bytes: Box<[u8]> = match source {
+                MapSource::Client(values) => bytemuck::cast_slice(&values[..n.min(values.len())]).into(),
+                MapSource::Buffer(offset) => {
+                    let buffer = self.state.buffers.pixel_unpack.clone();
+                    let extent = n * std::mem::size_of::<T>();
+                    with_buffer_bytes(T::SET, buffer, "GL_PIXEL_UNPACK_BUFFER", offset, extent, |b| {
+                        (*b).into()
+                    })
+                    .unwrap_or_default()
+                }
+            };
+            let cmd = PixelMapCommand { map, mapsize, ty: T::LIST_TYPE, bytes };
+            return self.compile(Command::PixelMap(Box::new(cmd)));
+        }
         let r = self.plan_pixel_map(T::SET, map, mapsize).and_then(|name| {
             let n = mapsize as usize;
             let values: Vec<f64> = match source {
@@ -225,6 +248,16 @@ impl Gl {
     unsafe fn pixel_map_raw<T: MapValue>(&mut self, map: GLenum, mapsize: GLsizei, values: *const T) {
         if self.state.buffers.pixel_unpack.is_some() {
             return self.pixel_map_from::<T>(map, mapsize, MapSource::Buffer(values as usize));
+        }
+        if self.lists.recording {
+            // Validation waits for the list's execution; the values are read now.
+            let values = if values.is_null() || !(1..=256).contains(&mapsize) {
+                &[][..]
+            } else {
+                // SAFETY: the caller's contract; 1 ≤ mapsize ≤ 256.
+                unsafe { std::slice::from_raw_parts(values, mapsize as usize) }
+            };
+            return self.pixel_map_from(map, mapsize, MapSource::Client(values));
         }
         if let Err(e) = self.plan_pixel_map(T::SET, map, mapsize) {
             return self.errors.record(e);

@@ -16,6 +16,8 @@
 use super::{Gl, StateValue};
 use crate::enums as gl;
 use crate::error::{GlError, GlResult, non_negative_size};
+use crate::objects::list::Command;
+use crate::objects::list::{BitmapCommand, CapturedPixels, DrawPixelsCommand};
 use crate::objects::lock;
 use crate::pipeline::fragment::{FragmentState, to_unorm8};
 use crate::pipeline::framebuffer::STENCIL_SHIFT;
@@ -96,6 +98,31 @@ impl Gl {
         }
     }
 
+    /// A list's copy of the `extent` bytes of `source`, with the unpack modes that lay
+    /// them out (GL 2.1 §5.4: pixels are unpacked when the command is compiled). Bytes
+    /// that cannot be read are left out: the command then errors when it executes.
+    pub(crate) fn capture_pixels(
+        &mut self,
+        call: &'static str,
+        source: UnpackSource<'_>,
+        extent: usize,
+    ) -> CapturedPixels {
+        let unpack = self.state.pixel_store.unpack;
+        let bytes = self.with_unpacked(call, source, extent, |_, bytes| bytes[..extent].into());
+        CapturedPixels { unpack, bytes: bytes.unwrap_or_default() }
+    }
+
+    /// The unpack extent of a `glDrawPixels` (0 when its arguments are invalid).
+    fn draw_pixels_extent(&self, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum) -> usize {
+        const CALL: &str = "glDrawPixels";
+        if width < 0 || height < 0 {
+            return 0;
+        }
+        format_type(CALL, format, type_)
+            .and_then(|ft| layout(CALL, ft, width, height, self))
+            .map_or(0, |l| l.extent())
+    }
+
     /// The source a C pointer names: an offset with an unpack buffer bound, else client
     /// memory of `extent` bytes (null: `GL_INVALID_VALUE` when bytes are needed).
     ///
@@ -157,6 +184,9 @@ impl Gl {
     }
 
     pub fn pixel_zoom(&mut self, xfactor: GLfloat, yfactor: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::PixelZoom(xfactor, yfactor));
+        }
         if self.reject_in_begin_end("glPixelZoom") {
             return;
         }
@@ -164,6 +194,9 @@ impl Gl {
     }
 
     pub fn pixel_transferf(&mut self, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::PixelTransferf(pname, param));
+        }
         const CALL: &str = "glPixelTransfer";
         if self.reject_in_begin_end(CALL) {
             return;
@@ -190,6 +223,9 @@ impl Gl {
     }
 
     pub fn pixel_transferi(&mut self, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::PixelTransferi(pname, param));
+        }
         if matches!(pname, gl::INDEX_SHIFT | gl::INDEX_OFFSET) {
             if self.reject_in_begin_end("glPixelTransfer") {
                 return;
@@ -246,6 +282,18 @@ impl Gl {
         source: UnpackSource<'_>,
     ) {
         const CALL: &str = "glBitmap";
+        if self.lists.recording {
+            let ft =
+                PixelFormatType::new(PixelFormat::ColorIndex, PixelType::Bitmap).expect("an index bitmap");
+            let extent = if width < 0 || height < 0 {
+                0
+            } else {
+                layout(CALL, ft, width, height, self).map_or(0, |l| l.extent())
+            };
+            let pixels = self.capture_pixels(CALL, source, extent);
+            let bitmap = BitmapCommand { width, height, orig: [xorig, yorig], moves: [xmove, ymove], pixels };
+            return self.compile(Command::Bitmap(Box::new(bitmap)));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -369,6 +417,12 @@ impl Gl {
         source: UnpackSource<'_>,
     ) {
         const CALL: &str = "glDrawPixels";
+        if self.lists.recording {
+            let extent = self.draw_pixels_extent(width, height, format, type_);
+            let pixels = self.capture_pixels(CALL, source, extent);
+            let draw = DrawPixelsCommand { width, height, format, type_, pixels };
+            return self.compile(Command::DrawPixels(Box::new(draw)));
+        }
         let r = self.plan_draw_pixels(width, height, format, type_).and_then(|(ft, layout)| {
             if !self.state.current.raster.valid {
                 return Ok(());
@@ -474,6 +528,19 @@ impl Gl {
         type_: GLenum,
         pixels: *const c_void,
     ) {
+        if self.lists.recording {
+            // Validation waits for the list's execution; the pixels are read now.
+            let extent = self.draw_pixels_extent(width, height, format, type_);
+            // SAFETY: the caller's contract.
+            let source = unsafe { self.unpack_source("glDrawPixels", pixels, extent) };
+            return self.draw_pixels_from(
+                width,
+                height,
+                format,
+                type_,
+                source.unwrap_or(UnpackSource::Client(&[])),
+            );
+        }
         match self.plan_draw_pixels(width, height, format, type_) {
             Err(e) => self.errors.record(e),
             // SAFETY: the caller's contract.
@@ -490,6 +557,9 @@ impl Gl {
     /// the old contents), then drawn at the raster position as `glDrawPixels` draws.
     /// Source pixels outside the window are not drawn (GL leaves them undefined).
     pub fn copy_pixels(&mut self, x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::CopyPixels([x, y, width, height], type_));
+        }
         const CALL: &str = "glCopyPixels";
         if self.reject_in_begin_end(CALL) {
             return;

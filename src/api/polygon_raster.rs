@@ -15,6 +15,7 @@ use super::StateValue;
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
 use crate::objects::buffer::Buffer;
+use crate::objects::list::Command;
 use crate::objects::lock;
 use crate::pipeline::setup::{PolygonOffset, PolygonSetup, min_resolvable_difference};
 use crate::pixel::{PixelFormat, PixelFormatType, PixelLayout, PixelType};
@@ -168,6 +169,9 @@ impl Gl {
     }
 
     pub fn front_face(&mut self, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::FrontFace(mode));
+        }
         if self.reject_in_begin_end("glFrontFace") {
             return;
         }
@@ -178,6 +182,9 @@ impl Gl {
     }
 
     pub fn cull_face(&mut self, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::CullFace(mode));
+        }
         if self.reject_in_begin_end("glCullFace") {
             return;
         }
@@ -189,6 +196,9 @@ impl Gl {
 
     /// `glPolygonMode`: `face` is `GL_FRONT`, `GL_BACK` or `GL_FRONT_AND_BACK`.
     pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        if self.lists.recording {
+            return self.compile(Command::PolygonMode(face, mode));
+        }
         if self.reject_in_begin_end("glPolygonMode") {
             return;
         }
@@ -209,6 +219,9 @@ impl Gl {
     }
 
     pub fn polygon_offset(&mut self, factor: GLfloat, units: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::PolygonOffset(factor, units));
+        }
         if self.reject_in_begin_end("glPolygonOffset") {
             return;
         }
@@ -222,6 +235,12 @@ impl Gl {
     /// A `mask` shorter than the layout's extent is `GL_INVALID_OPERATION`, nothing read.
     pub fn polygon_stipple(&mut self, mask: &[u8]) {
         const CALL: &str = "glPolygonStipple";
+        if self.lists.recording {
+            let extent = stipple_layout(CALL, &self.state.pixel_store.unpack).map_or(0, |l| l.extent());
+            let pixels =
+                self.capture_pixels(CALL, crate::api::pixel_rect::UnpackSource::Client(mask), extent);
+            return self.compile(Command::PolygonStipple(Box::new(pixels)));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -247,6 +266,12 @@ impl Gl {
     /// mapped one, or if the reads pass the end of its store.
     pub fn polygon_stipple_from_unpack_buffer(&mut self, offset: usize) {
         const CALL: &str = "glPolygonStipple";
+        if self.lists.recording {
+            let extent = stipple_layout(CALL, &self.state.pixel_store.unpack).map_or(0, |l| l.extent());
+            let pixels =
+                self.capture_pixels(CALL, crate::api::pixel_rect::UnpackSource::Buffer(offset), extent);
+            return self.compile(Command::PolygonStipple(Box::new(pixels)));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -273,7 +298,7 @@ impl Gl {
     /// Without an unpack buffer, a non-null `mask` must be valid for reads of the extent
     /// the unpack modes imply for a 32 × 32 bitmap.
     pub unsafe fn polygon_stipple_raw(&mut self, mask: *const GLubyte) {
-        if self.reject_in_begin_end("glPolygonStipple") {
+        if !self.lists.recording && self.reject_in_begin_end("glPolygonStipple") {
             return;
         }
         if self.state.buffers.pixel_unpack.is_some() {

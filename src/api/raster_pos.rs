@@ -11,6 +11,7 @@
 
 use super::Gl;
 use crate::enums as gl;
+use crate::objects::list::Command;
 use crate::state::Cap;
 use crate::state::enable::MAX_CLIP_PLANES;
 use crate::transform;
@@ -26,6 +27,9 @@ fn clamp01(c: [f32; 4]) -> [f32; 4] {
 impl Gl {
     /// `glRasterPos4f`; the other forms convert to it.
     pub fn raster_pos4f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::RasterPos([x, y, z, w]));
+        }
         if self.reject_in_begin_end("glRasterPos") {
             return;
         }
@@ -89,6 +93,9 @@ impl Gl {
 
     /// `glWindowPos3f` (GL 1.4, §2.13): x and y as given, z_w = n + clamp(z, 0, 1)·(f − n).
     pub fn window_pos3f(&mut self, x: GLfloat, y: GLfloat, z: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::WindowPos([x, y, z]));
+        }
         if self.reject_in_begin_end("glWindowPos") {
             return;
         }

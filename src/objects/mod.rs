@@ -8,6 +8,7 @@
 //! changed, never across a draw.
 
 pub mod buffer;
+pub mod list;
 pub mod name_table;
 
 pub use name_table::NameTable;
@@ -18,6 +19,9 @@ use std::sync::{Mutex, MutexGuard};
 #[derive(Debug, Default)]
 pub struct ShareGroup {
     pub buffers: Mutex<NameTable<buffer::Buffer>>,
+    /// Display lists (GL 2.1 §5.4): every name `glGenLists` or `glEndList` made holds a
+    /// list (possibly empty); executions hold the `Arc` while they run.
+    pub lists: Mutex<NameTable<list::DisplayList>>,
 }
 
 /// Locks a mutex, recovering the data if a panic poisoned it: every command validates

@@ -63,6 +63,44 @@ impl<T> NameTable<T> {
         self.entries.entry(name).or_insert(None).get_or_insert_with(|| Arc::new(make())).clone()
     }
 
+    /// Reserves `count` (≥ 1) consecutive unused names and returns the first, or `None`
+    /// if no such run exists (display lists, GL 2.1 §5.4: `glGenLists` returns a run
+    /// of names). The run is the lowest one past the largest used name, else the
+    /// first gap that fits, as Mesa finds it.
+    pub fn reserve_run(&mut self, count: u32) -> Option<u32> {
+        debug_assert!(count > 0);
+        let mut used: Vec<u32> = self.entries.keys().copied().collect();
+        used.sort_unstable();
+        let after_last = used.last().map_or(Some(1), |&max| max.checked_add(1));
+        let fits = |start: u32| start.checked_add(count - 1).is_some();
+        let start = match after_last.filter(|&s| fits(s)) {
+            Some(start) => start,
+            None => {
+                let mut start = 1u32;
+                let mut found = None;
+                for &name in &used {
+                    if name - start >= count {
+                        found = Some(start);
+                        break;
+                    }
+                    start = name + 1;
+                }
+                found?
+            }
+        };
+        self.entries.try_reserve(count as usize).ok()?;
+        for name in start..=start + (count - 1) {
+            self.entries.insert(name, None);
+        }
+        Some(start)
+    }
+
+    /// Makes `object` the object named `name` (0 excluded), replacing any other.
+    pub fn insert(&mut self, name: u32, object: Arc<T>) {
+        debug_assert_ne!(name, 0, "name 0 is never an object");
+        self.entries.insert(name, Some(object));
+    }
+
     /// Frees `name`; returns its object if it had one. Unused names are ignored.
     pub fn remove(&mut self, name: u32) -> Option<Arc<T>> {
         self.entries.remove(&name).flatten()
@@ -88,6 +126,20 @@ mod tests {
         t.get_or_create(5, || 1);
         t.next = 4;
         assert_eq!(t.reserve(2).unwrap(), vec![4, 6]);
+    }
+
+    #[test]
+    fn runs_of_names_are_consecutive_and_unused() {
+        let mut t: NameTable<()> = NameTable::default();
+        assert_eq!(t.reserve_run(3), Some(1));
+        assert_eq!(t.reserve_run(2), Some(4));
+        t.insert(u32::MAX, Arc::new(()));
+        // Nothing fits past the largest name: the first gap that fits.
+        t.remove(2);
+        t.remove(3);
+        assert_eq!(t.reserve_run(3), Some(6));
+        assert_eq!(t.reserve_run(2), Some(2));
+        assert!(t.is_reserved(2) && t.is_reserved(3));
     }
 
     #[test]

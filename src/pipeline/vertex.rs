@@ -352,6 +352,37 @@ impl VertexBatch {
         Ok(())
     }
 
+    /// Gives the first `count` vertices `value` for its attribute (display lists: the
+    /// vertices of a stored batch that take the current value at execution). `count`
+    /// covers every vertex when the attribute is uniform.
+    pub fn inherit(&mut self, value: AttributeValue, count: usize) {
+        fn set<T: SameBits>(a: &mut Attribute<T>, v: T, count: usize, len: usize) {
+            if !a.varies && count < len {
+                // The later vertices keep the uniform value: per vertex from here on.
+                a.per_vertex.clear();
+                a.per_vertex.resize(len, a.first);
+                a.varies = true;
+            }
+            if a.varies {
+                let n = count.min(a.per_vertex.len());
+                a.per_vertex[..n].fill(v);
+            } else {
+                a.first = v;
+            }
+        }
+        use AttributeValue::*;
+        let len = self.len();
+        match value {
+            Color(c) => set(&mut self.color, c, count, len),
+            SecondaryColor(c) => set(&mut self.secondary_color, c, count, len),
+            Normal(n) => set(&mut self.normal, n, count, len),
+            TexCoord(u, t) => set(&mut self.texcoords[u], t, count, len),
+            FogCoord(f) => set(&mut self.fog_coord, f, count, len),
+            EdgeFlag(e) => set(&mut self.edge_flag, e, count, len),
+            Material(m) => set(&mut self.material, m, count, len),
+        }
+    }
+
     /// Vertex `i` with all its attributes (for per-vertex programs and tests).
     pub fn vertex(&self, i: usize) -> ObjectVertex {
         ObjectVertex {

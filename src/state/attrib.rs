@@ -40,6 +40,8 @@ pub struct SavedAttrib {
     pub point: Option<super::line_point::PointState>,
     pub polygon: Option<super::polygon::PolygonState>,
     pub polygon_stipple: Option<super::polygon::PolygonStipple>,
+    /// `GL_LIST_BIT`: the list base.
+    pub list_base: Option<u32>,
 }
 
 /// One `glPushClientAttrib` entry.

@@ -350,6 +350,8 @@ pub struct GlState {
     pub active_texture: usize,
     pub attrib_stack: Vec<attrib::SavedAttrib>,
     pub client_attrib_stack: Vec<attrib::SavedClientAttrib>,
+    /// `glListBase`'s offset (GL 2.1 §5.4; the `GL_LIST_BIT` group).
+    pub list_base: u32,
 }
 
 impl GlState {
@@ -394,6 +396,7 @@ impl GlState {
             active_texture: 0,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            list_base: 0,
         }
     }
 }
