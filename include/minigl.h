@@ -1500,6 +1500,16 @@ GLAPI void GLAPIENTRY glFogi(GLenum pname, GLint param);
 GLAPI void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params);
 GLAPI void GLAPIENTRY glFogiv(GLenum pname, const GLint *params);
 
+/* Display lists (5.4) */
+GLAPI GLuint GLAPIENTRY glGenLists(GLsizei range);
+GLAPI void GLAPIENTRY glNewList(GLuint list, GLenum mode);
+GLAPI void GLAPIENTRY glEndList(void);
+GLAPI void GLAPIENTRY glCallList(GLuint list);
+GLAPI void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid *lists);
+GLAPI void GLAPIENTRY glListBase(GLuint base);
+GLAPI void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range);
+GLAPI GLboolean GLAPIENTRY glIsList(GLuint list);
+
 /* ---- 4a. OSMesa: rendering into caller memory (Mesa's GL/osmesa.h, API 11.2) ---------- */
 /*
  * The context renders into its own RGBA8 framebuffer; at every flush point (glFlush,

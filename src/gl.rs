@@ -1185,3 +1185,32 @@ vertex_attrib_vectors! {
     vertex_attrib_normalized: VertexAttrib4Nbv(GLbyte), VertexAttrib4Nsv(GLshort), VertexAttrib4Niv(GLint),
         VertexAttrib4Nusv(GLushort), VertexAttrib4Nuiv(GLuint);
 }
+
+// ---- Display lists (GL 2.1 §5.4) -----------------------------------------------------------
+
+commands! {
+    fn GenLists(range: GLsizei) -> GLuint = gen_lists;
+    fn NewList(list: GLuint, mode: GLenum) = new_list;
+    fn EndList() = end_list;
+    fn CallList(list: GLuint) = call_list;
+    fn ListBase(base: GLuint) = list_base;
+    fn DeleteLists(list: GLuint, range: GLsizei) = delete_lists;
+    fn IsList(list: GLuint) -> GLboolean = is_list;
+}
+
+/// `glCallLists` on the current context: `n` list names of `type_` (GL 2.1 table 5.2) at
+/// `lists`, each offset by the list base. While a list is compiled the names are read
+/// now and called when it executes.
+///
+/// # Safety
+/// `lists` must be null or valid for `n` names of `type_`.
+pub unsafe fn CallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
+    current(|gl| {
+        let len = crate::Gl::call_lists_len(n, type_);
+        // SAFETY: the caller's contract.
+        match unsafe { slice(lists as *const u8, len) } {
+            Some(bytes) => gl.call_lists(n, type_, bytes),
+            None => null_pointer(gl, "glCallLists", "lists"),
+        }
+    })
+}

@@ -474,4 +474,14 @@ exports! {
     fn glDeleteVertexArrays(n: GLsizei, arrays: *const GLuint) => gl::DeleteVertexArrays;
     fn glBindVertexArray(array: GLuint) => gl::BindVertexArray;
     fn glIsVertexArray(array: GLuint) -> GLboolean => gl::IsVertexArray;
+
+    // Display lists (§5.4).
+    fn glGenLists(range: GLsizei) -> GLuint => gl::GenLists;
+    fn glNewList(list: GLuint, mode: GLenum) => gl::NewList;
+    fn glEndList() => gl::EndList;
+    fn glCallList(list: GLuint) => gl::CallList;
+    fn glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) => gl::CallLists;
+    fn glListBase(base: GLuint) => gl::ListBase;
+    fn glDeleteLists(list: GLuint, range: GLsizei) => gl::DeleteLists;
+    fn glIsList(list: GLuint) -> GLboolean => gl::IsList;
 }

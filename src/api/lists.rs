@@ -454,6 +454,11 @@ impl Gl {
         }
     }
 
+    /// The bytes `glCallLists(n, ty, …)` reads (0 for an invalid `n` or `ty`).
+    pub fn call_lists_len(n: GLsizei, ty: GLenum) -> usize {
+        list_name_size(ty).map_or(0, |size| n.max(0) as usize * size)
+    }
+
     /// `glListBase`: the offset `glCallLists` adds to its names.
     pub fn list_base(&mut self, base: GLuint) {
         if self.lists.recording {
