@@ -152,7 +152,9 @@ SCENE(lists_compile_and_execute, "display lists", 2, 0.5, 0) {
     glVertex2f(120, 60);
     glVertex2f(70, 60);
     glEnd();
-    log_floats("colour while compiling", GL_CURRENT_COLOR, 4);
+    /* The current colour is not logged here: Mesa leaves it at the last colour set
+     * outside glBegin/glEnd until the list ends, where the spec has the batch's last
+     * (white; tests/display_lists.rs checks minigl's). */
     glEndList();
     log_integers("list mode after", GL_LIST_MODE, 1);
     glTranslatef(0, 64, 0);
@@ -307,7 +309,7 @@ SCENE(lists_gears, "display lists", 2, 1.0, 1) {
 }
 
 /* A list of state changes, matrices and geometry: fog, blending, a clip plane, matrix
- * stacks, a vertex-array draw (the arrays change after the compile), glDrawPixels and
+ * stacks, an indexed vertex-array draw (the arrays change after the compile), glDrawPixels and
  * glBitmap (the pixels and the unpack modes change after the compile), and
  * glPushAttrib / glPopAttrib around it all. */
 SCENE(lists_state_matrices_arrays_pixels, "display lists", 2, 1.0, 0) {
@@ -316,6 +318,7 @@ SCENE(lists_state_matrices_arrays_pixels, "display lists", 2, 1.0, 0) {
     static GLubyte image[4 * 4 * 3];
     static GLubyte bitmap[4] = {0xA5, 0x5A, 0xF0, 0x0F};
     static const GLdouble plane[4] = {-1.0, 0.0, 0.0, 100.0};
+    static const GLubyte quad_indices[6] = {0, 1, 2, 0, 2, 3};
     GLuint list = glGenLists(1);
     int i;
     for (i = 0; i < (int)sizeof image; i++)
@@ -332,7 +335,9 @@ SCENE(lists_state_matrices_arrays_pixels, "display lists", 2, 1.0, 0) {
     glEnable(GL_CLIP_PLANE0);
     glPushMatrix();
     glTranslatef(8, 8, 0);
-    glDrawArrays(GL_QUADS, 0, 4);
+    /* Triangles, not a quad: Mesa splits a compiled quad along the other diagonal
+     * than an immediate one, a choice GL leaves to the implementation. */
+    glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, quad_indices);
     glTranslatef(40, 0, 0);
     glRotatef(30, 0, 0, 1);
     glEnable(GL_BLEND);
