@@ -5,7 +5,8 @@
  * to Mesa's libOSMesa.
  *
  *     bench WORKLOAD WIDTH HEIGHT SECONDS OUTFILE
- *         WORKLOAD is fill, blend, clear, lit, small, lit_elements or small_arrays.
+ *         WORKLOAD is fill, blend, clear, lit, small, lit_elements, small_arrays, gears
+ *         or gears_immediate.
  *         Renders one warm-up frame, then
  *         frames until SECONDS have passed, each ending in glFinish; prints
  *             rate 123.4 Mpix/s frames 57 seconds 1.003 rss_kb 34000
@@ -18,7 +19,9 @@
  *
  * lit and small feed their triangles through glBegin/glEnd; lit_elements draws lit's
  * torus as an indexed mesh from buffer objects (glDrawElements), small_arrays draws
- * small's triangles from client vertex arrays (glDrawArrays). Geometry is generated
+ * small's triangles from client vertex arrays (glDrawArrays); gears draws glxgears'
+ * three gears from display lists, gears_immediate the same commands in immediate mode
+ * (rates in frames per second). Geometry is generated
  * before the clock starts, so the timed loop is GL calls only. The images do
  * not depend on the frame count, so both libraries' last frames can be compared.
  */
@@ -337,6 +340,169 @@ static void draw_small_arrays(void)
     glFinish();
 }
 
+/* gears and gears_immediate: the classic gears (Brian Paul's glxgears geometry), lit,
+ * flat-shaded teeth and a smooth hub, at a fixed angle so that the image does not depend
+ * on the frame count. gears compiles each gear once into a display list (GL_COMPILE)
+ * and calls the lists every frame; gears_immediate issues the same commands every frame
+ * (with their sines and cosines, as a program drawing without lists would). */
+static GLuint gear_lists;
+
+static void gear(GLfloat inner_radius, GLfloat outer_radius, GLfloat width, GLint teeth, GLfloat tooth_depth)
+{
+    GLint i;
+    GLfloat r0 = inner_radius, r1 = outer_radius - tooth_depth / 2.0f, r2 = outer_radius + tooth_depth / 2.0f;
+    GLfloat angle, da = 2.0f * (GLfloat)PI / teeth / 4.0f, u, v, len;
+    glShadeModel(GL_FLAT);
+    glNormal3f(0.0f, 0.0f, 1.0f);
+    glBegin(GL_QUAD_STRIP);
+    for (i = 0; i <= teeth; i++) {
+        angle = i * 2.0f * (GLfloat)PI / teeth;
+        glVertex3f(r0 * cosf(angle), r0 * sinf(angle), width * 0.5f);
+        glVertex3f(r1 * cosf(angle), r1 * sinf(angle), width * 0.5f);
+        if (i < teeth) {
+            glVertex3f(r0 * cosf(angle), r0 * sinf(angle), width * 0.5f);
+            glVertex3f(r1 * cosf(angle + 3 * da), r1 * sinf(angle + 3 * da), width * 0.5f);
+        }
+    }
+    glEnd();
+    glBegin(GL_QUADS);
+    for (i = 0; i < teeth; i++) {
+        angle = i * 2.0f * (GLfloat)PI / teeth;
+        glVertex3f(r1 * cosf(angle), r1 * sinf(angle), width * 0.5f);
+        glVertex3f(r2 * cosf(angle + da), r2 * sinf(angle + da), width * 0.5f);
+        glVertex3f(r2 * cosf(angle + 2 * da), r2 * sinf(angle + 2 * da), width * 0.5f);
+        glVertex3f(r1 * cosf(angle + 3 * da), r1 * sinf(angle + 3 * da), width * 0.5f);
+    }
+    glEnd();
+    glNormal3f(0.0f, 0.0f, -1.0f);
+    glBegin(GL_QUAD_STRIP);
+    for (i = 0; i <= teeth; i++) {
+        angle = i * 2.0f * (GLfloat)PI / teeth;
+        glVertex3f(r1 * cosf(angle), r1 * sinf(angle), -width * 0.5f);
+        glVertex3f(r0 * cosf(angle), r0 * sinf(angle), -width * 0.5f);
+        if (i < teeth) {
+            glVertex3f(r1 * cosf(angle + 3 * da), r1 * sinf(angle + 3 * da), -width * 0.5f);
+            glVertex3f(r0 * cosf(angle), r0 * sinf(angle), -width * 0.5f);
+        }
+    }
+    glEnd();
+    glBegin(GL_QUADS);
+    for (i = 0; i < teeth; i++) {
+        angle = i * 2.0f * (GLfloat)PI / teeth;
+        glVertex3f(r1 * cosf(angle + 3 * da), r1 * sinf(angle + 3 * da), -width * 0.5f);
+        glVertex3f(r2 * cosf(angle + 2 * da), r2 * sinf(angle + 2 * da), -width * 0.5f);
+        glVertex3f(r2 * cosf(angle + da), r2 * sinf(angle + da), -width * 0.5f);
+        glVertex3f(r1 * cosf(angle), r1 * sinf(angle), -width * 0.5f);
+    }
+    glEnd();
+    glBegin(GL_QUAD_STRIP);
+    for (i = 0; i < teeth; i++) {
+        angle = i * 2.0f * (GLfloat)PI / teeth;
+        glVertex3f(r1 * cosf(angle), r1 * sinf(angle), width * 0.5f);
+        glVertex3f(r1 * cosf(angle), r1 * sinf(angle), -width * 0.5f);
+        u = r2 * cosf(angle + da) - r1 * cosf(angle);
+        v = r2 * sinf(angle + da) - r1 * sinf(angle);
+        len = sqrtf(u * u + v * v);
+        u /= len;
+        v /= len;
+        glNormal3f(v, -u, 0.0f);
+        glVertex3f(r2 * cosf(angle + da), r2 * sinf(angle + da), width * 0.5f);
+        glVertex3f(r2 * cosf(angle + da), r2 * sinf(angle + da), -width * 0.5f);
+        glNormal3f(cosf(angle), sinf(angle), 0.0f);
+        glVertex3f(r2 * cosf(angle + 2 * da), r2 * sinf(angle + 2 * da), width * 0.5f);
+        glVertex3f(r2 * cosf(angle + 2 * da), r2 * sinf(angle + 2 * da), -width * 0.5f);
+        u = r1 * cosf(angle + 3 * da) - r2 * cosf(angle + 2 * da);
+        v = r1 * sinf(angle + 3 * da) - r2 * sinf(angle + 2 * da);
+        glNormal3f(v, -u, 0.0f);
+        glVertex3f(r1 * cosf(angle + 3 * da), r1 * sinf(angle + 3 * da), width * 0.5f);
+        glVertex3f(r1 * cosf(angle + 3 * da), r1 * sinf(angle + 3 * da), -width * 0.5f);
+        glNormal3f(cosf(angle), sinf(angle), 0.0f);
+    }
+    glVertex3f(r1 * cosf(0), r1 * sinf(0), width * 0.5f);
+    glVertex3f(r1 * cosf(0), r1 * sinf(0), -width * 0.5f);
+    glEnd();
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_QUAD_STRIP);
+    for (i = 0; i <= teeth; i++) {
+        angle = i * 2.0f * (GLfloat)PI / teeth;
+        glNormal3f(-cosf(angle), -sinf(angle), 0.0f);
+        glVertex3f(r0 * cosf(angle), r0 * sinf(angle), -width * 0.5f);
+        glVertex3f(r0 * cosf(angle), r0 * sinf(angle), width * 0.5f);
+    }
+    glEnd();
+}
+
+/* One gear's material and geometry: what its list holds. */
+static void gear_commands(int index)
+{
+    static const GLfloat colors[3][4] = {{0.8f, 0.1f, 0.0f, 1.0f}, {0.0f, 0.8f, 0.2f, 1.0f}, {0.2f, 0.2f, 1.0f, 1.0f}};
+    static const GLfloat shapes[3][4] = {{1.0f, 4.0f, 1.0f, 20}, {0.5f, 2.0f, 2.0f, 10}, {1.3f, 2.0f, 0.5f, 10}};
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colors[index]);
+    gear(shapes[index][0], shapes[index][1], shapes[index][2], (GLint)shapes[index][3], 0.7f);
+}
+
+static void setup_gears(int width, int height, int lists)
+{
+    static const GLfloat pos[4] = {5.0f, 5.0f, 10.0f, 0.0f};
+    const double h = (double)height / (double)width;
+    int i;
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glEnable(GL_CULL_FACE);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_DEPTH_TEST);
+    if (lists) {
+        gear_lists = glGenLists(3);
+        for (i = 0; i < 3; i++) {
+            glNewList(gear_lists + (GLuint)i, GL_COMPILE);
+            gear_commands(i);
+            glEndList();
+        }
+    }
+    glEnable(GL_NORMALIZE);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -h, h, 5.0, 60.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.0f, 0.0f, -40.0f);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+}
+
+static void draw_gears_with(int lists)
+{
+    static const GLfloat placements[3][3] = {{-3.0f, -2.0f, 1.0f}, {3.1f, -2.0f, -2.0f}, {-3.1f, 4.2f, -2.0f}};
+    static const GLfloat offsets[3] = {0.0f, -9.0f, -25.0f};
+    const GLfloat angle = 20.0f;
+    int i;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPushMatrix();
+    glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
+    for (i = 0; i < 3; i++) {
+        glPushMatrix();
+        glTranslatef(placements[i][0], placements[i][1], 0.0f);
+        glRotatef(placements[i][2] * angle + offsets[i], 0.0f, 0.0f, 1.0f);
+        if (lists)
+            glCallList(gear_lists + (GLuint)i);
+        else
+            gear_commands(i);
+        glPopMatrix();
+    }
+    glPopMatrix();
+    glFinish();
+}
+
+static void draw_gears(void)
+{
+    draw_gears_with(1);
+}
+
+static void draw_gears_immediate(void)
+{
+    draw_gears_with(0);
+}
+
 /* ---- modes --------------------------------------------------------------------------- */
 
 static int run_memset(double seconds)
@@ -371,7 +537,8 @@ static void write_image(const char *path, const void *pixels, size_t bytes)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: bench fill|blend|clear|lit|small|lit_elements|small_arrays WIDTH HEIGHT SECONDS "
+    fprintf(stderr, "usage: bench fill|blend|clear|lit|small|lit_elements|small_arrays|gears|gears_immediate WIDTH "
+                    "HEIGHT SECONDS "
                     "OUTFILE\n"
                     "       bench memset SECONDS\n");
     return 2;
@@ -441,6 +608,12 @@ int main(int argc, char **argv)
         draw = draw_small_arrays;
         work_per_frame = SMALL_TRIANGLES;
         unit = "Mtri/s";
+    } else if (strcmp(workload, "gears") == 0 || strcmp(workload, "gears_immediate") == 0) {
+        int lists = strcmp(workload, "gears") == 0;
+        setup_gears(width, height, lists);
+        draw = lists ? draw_gears : draw_gears_immediate;
+        work_per_frame = 1e6; /* the rate is frames per second */
+        unit = "frames/s";
     } else {
         return usage();
     }

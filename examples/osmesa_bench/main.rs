@@ -12,7 +12,8 @@
 //! `target/osmesa_bench/results.md`.
 //!
 //! Options: `--runs N` (default 5 per library), `--seconds S` (per run, default 1),
-//! `--quick` (1 run of 0.2 s). Without Mesa's OSMesa, minigl runs alone.
+//! `--quick` (1 run of 0.2 s), `--only NAME` (the workloads whose name starts with NAME,
+//! e.g. `--only gears`). Without Mesa's OSMesa, minigl runs alone.
 
 use std::error::Error;
 use std::fmt::Write as _;
@@ -21,7 +22,48 @@ use std::process::Command;
 
 const WIDTH: usize = 1920;
 const HEIGHT: usize = 1080;
-const WORKLOADS: [&str; 7] = ["fill", "blend", "clear", "lit", "small", "lit_elements", "small_arrays"];
+/// The workloads of `bench.c` and their frame sizes: `WIDTH`×`HEIGHT` but for the gears,
+/// measured at glxgears' 300×300 and at 1024×768, from display lists and in immediate
+/// mode.
+const WORKLOADS: [Workload; 11] = [
+    Workload::full("fill"),
+    Workload::full("blend"),
+    Workload::full("clear"),
+    Workload::full("lit"),
+    Workload::full("small"),
+    Workload::full("lit_elements"),
+    Workload::full("small_arrays"),
+    Workload::sized("gears", 300, 300),
+    Workload::sized("gears_immediate", 300, 300),
+    Workload::sized("gears", 1024, 768),
+    Workload::sized("gears_immediate", 1024, 768),
+];
+
+#[derive(Clone, Copy, PartialEq)]
+struct Workload {
+    name: &'static str,
+    width: usize,
+    height: usize,
+}
+
+impl Workload {
+    const fn full(name: &'static str) -> Self {
+        Workload { name, width: WIDTH, height: HEIGHT }
+    }
+
+    const fn sized(name: &'static str, width: usize, height: usize) -> Self {
+        Workload { name, width, height }
+    }
+
+    /// The name, with the size when it is not the default one.
+    fn label(&self) -> String {
+        if (self.width, self.height) == (WIDTH, HEIGHT) {
+            self.name.to_string()
+        } else {
+            format!("{} {}x{}", self.name, self.width, self.height)
+        }
+    }
+}
 /// Bytes a clear writes per pixel: RGBA8 colour and packed 24-bit depth + 8-bit stencil.
 const CLEAR_BYTES_PER_PIXEL: f64 = 8.0;
 /// Images agree when at most this share of pixels has a channel off by more than 2.
@@ -78,19 +120,23 @@ impl Threads {
 struct Options {
     runs: usize,
     seconds: f64,
+    /// `--only NAME`: the workloads whose name starts with NAME (all without it).
+    only: Option<String>,
 }
 
 fn parse_options() -> Result<Options> {
-    let (mut runs, mut seconds, mut quick) = (None, None, false);
+    let (mut runs, mut seconds, mut quick, mut only) = (None, None, false, None);
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--runs" => runs = Some(args.next().ok_or("--runs needs a number")?.parse::<usize>()?),
             "--seconds" => seconds = Some(args.next().ok_or("--seconds needs a number")?.parse::<f64>()?),
             "--quick" => quick = true,
+            "--only" => only = Some(args.next().ok_or("--only needs a workload name")?),
             "--help" | "-h" => {
                 println!(
-                    "usage: cargo run --release --example osmesa_bench -- [--runs N] [--seconds S] [--quick]"
+                    "usage: cargo run --release --example osmesa_bench -- [--runs N] [--seconds S] [--quick] \
+                     [--only NAME]"
                 );
                 std::process::exit(0);
             }
@@ -99,7 +145,7 @@ fn parse_options() -> Result<Options> {
     }
     let runs = runs.unwrap_or(if quick { 1 } else { 5 }).max(1);
     let seconds = seconds.unwrap_or(if quick { 0.2 } else { 1.0 });
-    Ok(Options { runs, seconds })
+    Ok(Options { runs, seconds, only })
 }
 
 /// One run's machine-readable lines from `bench.c`.
@@ -243,7 +289,7 @@ fn cpu_model() -> String {
 
 /// The measured samples of one workload at one thread setting, per library.
 struct Cell {
-    workload: &'static str,
+    workload: Workload,
     threads: Threads,
     samples: Vec<(Library, Vec<Sample>)>,
     failures: Vec<String>,
@@ -268,8 +314,9 @@ impl Cell {
     }
 }
 
-fn image_path(images: &Path, workload: &str, threads: Threads, library: Library) -> PathBuf {
-    images.join(format!("{workload}-threads_{}-{}.rgba", threads.name(), library.name()))
+fn image_path(images: &Path, workload: Workload, threads: Threads, library: Library) -> PathBuf {
+    let name = workload.label().replace(' ', "-");
+    images.join(format!("{name}-threads_{}-{}.rgba", threads.name(), library.name()))
 }
 
 fn main() -> Result<()> {
@@ -315,9 +362,12 @@ fn main() -> Result<()> {
 
     let mut cells = Vec::new();
     for threads in [Threads::One, Threads::Default] {
-        for workload in WORKLOADS {
+        let selected =
+            WORKLOADS.into_iter().filter(|w| options.only.as_ref().is_none_or(|o| w.name.starts_with(o)));
+        for workload in selected {
             eprintln!(
-                "{workload}, threads {}: {} runs each of {}",
+                "{}, threads {}: {} runs each of {}",
+                workload.label(),
                 threads.name(),
                 options.runs,
                 libraries_list(&libraries)
@@ -337,17 +387,18 @@ fn main() -> Result<()> {
                 for (index, (library, binary)) in binaries.iter().enumerate() {
                     let mut command = Command::new(binary);
                     command
-                        .arg(workload)
-                        .arg(WIDTH.to_string())
-                        .arg(HEIGHT.to_string())
+                        .arg(workload.name)
+                        .arg(workload.width.to_string())
+                        .arg(workload.height.to_string())
                         .arg(options.seconds.to_string())
                         .arg(image_path(&images, workload, threads, *library));
                     threads.apply(*library, &mut command);
                     match run_bench(command) {
                         Ok(sample) => cell.samples[index].1.push(sample),
                         Err(e) => cell.failures.push(format!(
-                            "{} {workload} threads {}: {e}",
+                            "{} {} threads {}: {e}",
                             library.name(),
+                            workload.label(),
                             threads.name()
                         )),
                     }
@@ -416,7 +467,7 @@ fn render_report(
     }
     let _ = writeln!(
         out,
-        "{WIDTH}x{HEIGHT} RGBA8, depth 24, stencil 8; median of {} runs of {} s per library, alternating; \
+        "{WIDTH}x{HEIGHT} (where the workload names no size) RGBA8, depth 24, stencil 8; median of {} runs of {} s per library, alternating; \
          threads \"1\" is MINIGL_THREADS=1 / LP_NUM_THREADS=0, \"default\" sets neither.",
         options.runs, options.seconds
     );
@@ -449,7 +500,7 @@ fn render_report(
         let _ = writeln!(
             out,
             "| {} | {} | {} | {} | {ratio} | {agree} | {} | {} |",
-            cell.workload,
+            cell.workload.label(),
             cell.threads.name(),
             rate(Library::Minigl),
             rate(Library::Llvmpipe),
@@ -458,7 +509,7 @@ fn render_report(
         );
     }
     let _ = writeln!(out);
-    for cell in cells.iter().filter(|c| c.workload == "clear") {
+    for cell in cells.iter().filter(|c| c.workload.name == "clear") {
         let shares: Vec<String> = libraries
             .iter()
             .filter_map(|library| {
@@ -482,7 +533,8 @@ fn render_report(
         let read = |threads| std::fs::read(image_path(images, workload, threads, Library::Minigl)).ok();
         let (one, default) = (read(Threads::One), read(Threads::Default));
         if one.is_some() && default.is_some() && one != default {
-            let _ = writeln!(out, "Note: minigl's {workload} image differs between 1 and default threads.");
+            let label = workload.label();
+            let _ = writeln!(out, "Note: minigl's {label} image differs between 1 and default threads.");
         }
     }
     for failure in cells.iter().flat_map(|c| &c.failures) {
