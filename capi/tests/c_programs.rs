@@ -80,6 +80,11 @@ fn vertex_arrays() {
     build_and_run("vertex_arrays");
 }
 
+#[test]
+fn display_lists() {
+    build_and_run("display_lists");
+}
+
 /// A seeded random sequence of calls through the C ABI (see the program), run plainly
 /// and under valgrind's memcheck when it is installed.
 #[test]
