@@ -600,6 +600,23 @@ fn a_stored_batch_takes_the_current_attributes_it_does_not_set() {
         assert!(bottom[0] > 180 && bottom[2] < 60, "{bottom:?}");
         assert!(top[2] > 180 && top[0] < 60, "{top:?}");
         assert_eq!(current_color(gl), [0.5, 0.5, 0.5, 1.0], "the batch's last colour is current");
+
+        // A batch that sets the colour the compile assumed (white, the initial one)
+        // after its first vertex: that vertex still takes the current colour.
+        gl.new_list(3, gl::COMPILE);
+        gl.begin(gl::TRIANGLES);
+        gl.vertex4f(-1.0, -1.0, 0.0, 1.0);
+        gl.color4f(1.0, 1.0, 1.0, 1.0);
+        gl.vertex4f(1.0, -1.0, 0.0, 1.0);
+        gl.vertex4f(-1.0, 1.0, 0.0, 1.0);
+        gl.end();
+        gl.end_list();
+        gl.color4f(1.0, 0.0, 0.0, 1.0);
+        clear(gl);
+        gl.call_list(3);
+        let (corner, far) = (pixel(gl, 0, 0), pixel(gl, 0, 6));
+        assert!(corner[0] > 200 && corner[1] < 60, "{corner:?}");
+        assert!(far[1] > 180, "{far:?}");
         assert_eq!(gl.get_error(), gl::NO_ERROR);
     })
 }

@@ -769,6 +769,88 @@ impl Gl {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Context;
+
+    /// The kinds of a list's commands, by their debug names.
+    fn kinds(gl: &Gl, name: GLuint) -> Vec<String> {
+        let list = lock(&gl.share.lists).get(name).cloned().expect("a list");
+        list.commands.iter().map(|c| format!("{c:?}").split(['(', ' ']).next().unwrap().to_string()).collect()
+    }
+
+    #[test]
+    fn begin_end_runs_of_vertices_and_attributes_become_batches() {
+        Context::builder(4, 4)
+            .build()
+            .unwrap()
+            .with(|gl| {
+                gl.new_list(1, gl::COMPILE);
+                gl.normal3f(0.0, 0.0, 1.0);
+                gl.begin(gl::TRIANGLES);
+                gl.color4f(1.0, 0.0, 0.0, 1.0);
+                for i in 0..3 {
+                    gl.vertex4f(i as f32, 0.0, 0.0, 1.0);
+                }
+                gl.end();
+                // A material inside the run: it stays commands.
+                gl.begin(gl::POINTS);
+                gl.materialf(gl::FRONT, gl::SHININESS, 3.0);
+                gl.vertex4f(0.0, 0.0, 0.0, 1.0);
+                gl.end();
+                // A bad mode, and a run left open at EndList: commands too.
+                gl.begin(0x1234);
+                gl.end();
+                gl.begin(gl::LINES);
+                gl.vertex4f(0.0, 0.0, 0.0, 1.0);
+                gl.end_list();
+                let expected = [
+                    "Normal",
+                    "Batch",
+                    "Begin",
+                    "Materialf",
+                    "Vertex",
+                    "End",
+                    "Begin",
+                    "End",
+                    "Begin",
+                    "Vertex",
+                ];
+                assert_eq!(kinds(gl, 1), expected);
+                let list = lock(&gl.share.lists).get(1).cloned().unwrap();
+                let Command::Batch(b) = &list.commands[1] else { unreachable!() };
+                assert_eq!(b.vertices.len(), 3);
+                assert_eq!(b.vertices.color.uniform(), Some([1.0, 0.0, 0.0, 1.0]));
+                // The normal is inherited by all three vertices, and the compile assumed
+                // the one the list set before the run.
+                assert!(
+                    b.inherited
+                        .iter()
+                        .any(|(v, n)| matches!(v, AttributeValue::Normal([0.0, 0.0, 1.0])) && *n == 3)
+                );
+                assert!(!b.inherited.iter().any(|(v, _)| matches!(v, AttributeValue::Color(_))));
+            })
+            .unwrap();
+    }
+
+    #[test]
+    fn array_draws_compile_to_batches_of_their_values() {
+        Context::builder(4, 4)
+            .build()
+            .unwrap()
+            .with(|gl| {
+                let positions = [0f32, 0.0, 1.0, 0.0, 0.0, 1.0];
+                gl.vertex_pointer(2, gl::FLOAT, 0, positions.as_ptr() as usize);
+                gl.enable_client_state(gl::VERTEX_ARRAY);
+                gl.new_list(1, gl::COMPILE);
+                // SAFETY: three vertices.
+                unsafe { gl.draw_arrays(gl::TRIANGLES, 0, 3) };
+                gl.end_list();
+                assert_eq!(kinds(gl, 1), ["Batch"]);
+                let list = lock(&gl.share.lists).get(1).cloned().unwrap();
+                let Command::Batch(b) = &list.commands[0] else { unreachable!() };
+                assert_eq!(b.vertices.positions[2], Vec4::new(0.0, 1.0, 0.0, 1.0));
+            })
+            .unwrap();
+    }
 
     #[test]
     fn call_lists_names_decode_as_table_5_2() {
