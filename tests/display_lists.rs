@@ -705,3 +705,156 @@ fn a_list_draws_what_its_commands_draw() {
     assert!(direct == listed, "the list's pixels differ from the commands'");
     assert_eq!(direct_normal, listed_normal);
 }
+
+/// A small deterministic generator (xorshift) for the random sequences below.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+
+    fn float(&mut self) -> f32 {
+        (self.below(2001) as f32 - 1000.0) / 1000.0
+    }
+
+    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+        items[self.below(items.len() as u64) as usize]
+    }
+}
+
+/// One random command (valid or not): what a program might put in a list.
+fn random_command(rng: &mut Rng, gl: &mut Gl) {
+    let caps = [gl::LIGHTING, gl::LIGHT0, gl::DEPTH_TEST, gl::BLEND, gl::CULL_FACE, gl::FOG, gl::NORMALIZE];
+    let caps_and_bad = [gl::LIGHTING, gl::COLOR_MATERIAL, gl::DEPTH_TEST, gl::BLEND, 0x1234];
+    let modes = [gl::TRIANGLES, gl::QUADS, gl::TRIANGLE_STRIP, gl::POLYGON, gl::LINES, gl::POINTS, 0x77];
+    match rng.below(24) {
+        0 => gl.enable(rng.pick(&caps)),
+        1 => gl.disable(rng.pick(&caps_and_bad)),
+        2 => gl.color4f(rng.float().abs(), rng.float().abs(), rng.float().abs(), 1.0),
+        3 => gl.normal3f(rng.float(), rng.float(), rng.float()),
+        4..=7 => {
+            // A Begin/End run of vertices and attributes, sometimes with a material, a
+            // command not allowed inside, or no End.
+            gl.begin(rng.pick(&modes));
+            for _ in 0..rng.below(9) {
+                match rng.below(12) {
+                    0 => gl.color4f(rng.float().abs(), rng.float().abs(), 0.5, 1.0),
+                    1 => gl.normal3f(rng.float(), rng.float(), 1.0),
+                    2 => gl.materialfv(gl::FRONT, gl::DIFFUSE, &[rng.float().abs(), 0.3, 0.6, 1.0]),
+                    3 => gl.translatef(0.1, 0.0, 0.0),
+                    4 => gl.multi_tex_coord4f(gl::TEXTURE0 + rng.below(12) as u32, 0.5, 0.5, 0.0, 1.0),
+                    5 => gl.edge_flag(rng.below(2) as u8),
+                    _ => gl.vertex4f(rng.float(), rng.float(), rng.float() * 0.5, 1.0),
+                }
+            }
+            if rng.below(8) != 0 {
+                gl.end();
+            }
+        }
+        8 => gl.translatef(rng.float(), rng.float(), 0.0),
+        9 => gl.rotatef(rng.float() * 180.0, 0.0, 0.0, 1.0),
+        10 => gl.scalef(1.0 + rng.float() * 0.5, 1.0, 1.0),
+        11 => gl.push_matrix(),
+        12 => gl.pop_matrix(),
+        13 => gl.matrix_mode(rng.pick(&[gl::MODELVIEW, gl::PROJECTION, gl::MODELVIEW, 0x1234])),
+        14 => gl.load_identity(),
+        15 => gl.materialfv(gl::FRONT_AND_BACK, gl::AMBIENT_AND_DIFFUSE, &[rng.float().abs(), 0.2, 0.7, 1.0]),
+        16 => gl.lightfv(gl::LIGHT0, gl::POSITION, &[rng.float(), rng.float(), 1.0, 0.0]),
+        17 => gl.shade_model(rng.pick(&[gl::FLAT, gl::SMOOTH, 0x1234])),
+        18 => gl.rectf(rng.float(), rng.float(), rng.float(), rng.float()),
+        19 => {
+            gl.clear_color(rng.float().abs(), 0.1, 0.2, 1.0);
+            gl.clear(rng.pick(&[gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT | gl::COLOR_BUFFER_BIT, 0x8]));
+        }
+        20 => gl.blend_func(rng.pick(&[gl::SRC_ALPHA, gl::ONE, 0x1234]), gl::ONE_MINUS_SRC_ALPHA),
+        21 => gl.depth_func(rng.pick(&[gl::LESS, gl::ALWAYS, gl::GREATER, 0x1234])),
+        22 => gl.push_attrib(rng.pick(&[
+            gl::CURRENT_BIT,
+            gl::ENABLE_BIT | gl::LIGHTING_BIT,
+            gl::ALL_ATTRIB_BITS,
+        ])),
+        _ => gl.pop_attrib(),
+    }
+}
+
+/// The state a random sequence leaves: pixels, the first error, and some queries.
+fn outcome(gl: &mut Gl) -> (Vec<u8>, u32, Vec<f32>) {
+    let first_error = gl.get_error();
+    if gl.in_begin_end() {
+        gl.end();
+        gl.get_error();
+    }
+    let mut pixels = vec![0u8; 16 * 16 * 4];
+    gl.read_pixels(0, 0, 16, 16, gl::RGBA, gl::UNSIGNED_BYTE, &mut pixels);
+    let mut values = Vec::new();
+    for (pname, n) in [
+        (gl::CURRENT_COLOR, 4),
+        (gl::CURRENT_NORMAL, 3),
+        (gl::MODELVIEW_MATRIX, 16),
+        (gl::PROJECTION_MATRIX, 16),
+        (gl::MATRIX_MODE, 1),
+        (gl::SHADE_MODEL, 1),
+        (gl::MODELVIEW_STACK_DEPTH, 1),
+        (gl::ATTRIB_STACK_DEPTH, 1),
+        (gl::LIGHTING, 1),
+        (gl::BLEND, 1),
+        (gl::DEPTH_FUNC, 1),
+    ] {
+        let mut v = vec![0f32; n];
+        gl.get_floatv(pname, &mut v);
+        values.extend(v);
+    }
+    (pixels, first_error, values)
+}
+
+#[test]
+fn random_sequences_draw_and_err_the_same_from_a_list() {
+    let (mut drew, mut erred) = (0, 0);
+    for seed in 1..=300u64 {
+        let run = |how: u32| {
+            let ctx = Context::builder(16, 16).depth_bits(24).build().unwrap();
+            ctx.with(|gl| {
+                let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                let count = 20 + rng.below(60);
+                match how {
+                    0 => (0..count).for_each(|_| random_command(&mut rng, gl)),
+                    _ => {
+                        gl.new_list(1, if how == 1 { gl::COMPILE } else { gl::COMPILE_AND_EXECUTE });
+                        (0..count).for_each(|_| random_command(&mut rng, gl));
+                        // A run left open is closed for the list's sake, not the commands'.
+                        gl.end_list();
+                        if how == 1 {
+                            assert_eq!(
+                                gl.get_error(),
+                                gl::NO_ERROR,
+                                "seed {seed}: errors wait for execution"
+                            );
+                            gl.call_list(1);
+                        }
+                    }
+                }
+                outcome(gl)
+            })
+            .unwrap()
+        };
+        let direct = run(0);
+        let listed = run(1);
+        let compiled_and_executed = run(2);
+        assert!(direct.0 == listed.0, "seed {seed}: the list's pixels differ");
+        assert_eq!((direct.1, &direct.2), (listed.1, &listed.2), "seed {seed}: list");
+        assert!(direct.0 == compiled_and_executed.0, "seed {seed}: COMPILE_AND_EXECUTE's pixels differ");
+        assert_eq!((direct.1, &direct.2), (compiled_and_executed.1, &compiled_and_executed.2), "seed {seed}");
+        drew += direct.0.chunks_exact(4).any(|p| p[..3] != direct.0[..3]) as u32;
+        erred += (direct.1 != gl::NO_ERROR) as u32;
+    }
+    // The sequences are worth comparing: most draw something, many err.
+    assert!(drew >= 150 && erred >= 75, "{drew} drew, {erred} erred");
+}
