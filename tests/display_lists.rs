@@ -858,3 +858,54 @@ fn random_sequences_draw_and_err_the_same_from_a_list() {
     // The sequences are worth comparing: most draw something, many err.
     assert!(drew >= 150 && erred >= 75, "{drew} drew, {erred} erred");
 }
+
+#[test]
+fn arrays_and_indices_in_buffer_objects_are_read_when_the_list_is_compiled() {
+    with_gl(|gl| {
+        let vertices: Vec<u8> =
+            [-1f32, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0].iter().flat_map(|f| f.to_ne_bytes()).collect();
+        let indices = [0u16, 1, 2, 0, 2, 3];
+        let index_bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_ne_bytes()).collect();
+        let mut names = [0u32; 2];
+        gl.gen_buffers(2, &mut names);
+        gl.bind_buffer(gl::ARRAY_BUFFER, names[0]);
+        gl.buffer_data(gl::ARRAY_BUFFER, vertices.len() as isize, Some(&vertices), gl::STATIC_DRAW);
+        gl.bind_buffer(gl::ELEMENT_ARRAY_BUFFER, names[1]);
+        gl.buffer_data(
+            gl::ELEMENT_ARRAY_BUFFER,
+            index_bytes.len() as isize,
+            Some(&index_bytes),
+            gl::STATIC_DRAW,
+        );
+        gl.vertex_pointer(2, gl::FLOAT, 0, 0);
+        gl.enable_client_state(gl::VERTEX_ARRAY);
+        gl.color4f(0.0, 1.0, 0.0, 1.0);
+        gl.new_list(1, gl::COMPILE);
+        // SAFETY: the arrays and indices are in buffer objects.
+        unsafe { gl.draw_elements(gl::TRIANGLES, 6, gl::UNSIGNED_SHORT, 0) };
+        gl.end_list();
+        // New contents, then no buffers at all: the list keeps what it read.
+        gl.buffer_sub_data(gl::ELEMENT_ARRAY_BUFFER, 0, index_bytes.len() as isize, &[0; 12]);
+        gl.delete_buffers(2, &names);
+        gl.disable_client_state(gl::VERTEX_ARRAY);
+        clear(gl);
+        gl.call_list(1);
+        assert_eq!(pixel(gl, 1, 6), [0, 255, 0, 255]);
+        assert_eq!(pixel(gl, 6, 1), [0, 255, 0, 255]);
+        assert_eq!(gl.get_error(), gl::NO_ERROR);
+        // A mapped buffer at compile time: the error waits for the execution.
+        gl.gen_buffers(1, &mut names[..1]);
+        gl.bind_buffer(gl::ARRAY_BUFFER, names[0]);
+        gl.buffer_data(gl::ARRAY_BUFFER, vertices.len() as isize, Some(&vertices), gl::STATIC_DRAW);
+        gl.vertex_pointer(2, gl::FLOAT, 0, 0);
+        gl.enable_client_state(gl::VERTEX_ARRAY);
+        gl.map_buffer(gl::ARRAY_BUFFER, gl::READ_ONLY);
+        gl.new_list(2, gl::COMPILE);
+        // SAFETY: the array is in a buffer object.
+        unsafe { gl.draw_arrays(gl::QUADS, 0, 4) };
+        gl.end_list();
+        assert_eq!(gl.get_error(), gl::NO_ERROR);
+        gl.call_list(2);
+        assert_eq!(gl.get_error(), gl::INVALID_OPERATION);
+    })
+}
