@@ -8,6 +8,9 @@
 //! legal between `glBegin` and `glEnd` may also give `GL_INVALID_OPERATION` there,
 //! GL 2.1 §2.6.3), and that basic state stays consistent: the framebuffer keeps its
 //! size, `GL_MATRIX_MODE` is a valid mode, the stack depths are within their limits.
+//! Display lists are among the commands: while one is being defined the commands
+//! record (their errors wait for `glCallList`, which may therefore give any error);
+//! a list never calls another (see `gen_lists`).
 //!
 //! Client memory: every client array pointer the generators set points into one arena
 //! that lives as long as the context, and a draw that may read a client array uses
@@ -1252,6 +1255,51 @@ fn gen_misc(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
 }
 
 /// The generators with their weights.
+/// Display lists (GL 2.1 §5.4): defining (commands in between are recorded, their
+/// errors deferred), calling (which replays whatever a list recorded, so any error),
+/// naming, deleting and the list base.
+fn gen_lists(rng: &mut Rng, _: &mut Env, gl: &mut Gl) -> Planned {
+    const ANY: u8 = E | V | O | SO | SU | M;
+    let name = rng.range(0, 6) as GLuint;
+    // Lists here never call lists: a list calling itself (or another that calls it
+    // back) twice runs 2^64 times, as GL has it. Nesting is tested in display_lists.rs.
+    let compiling = gl.get_integer(gl::LIST_INDEX) != 0;
+    match rng.below(9) {
+        3..=5 if compiling => plan("glListBase(0)".into(), O, |gl, _| gl.list_base(0)),
+        0 => {
+            let mode = rng.enumerant(&[gl::COMPILE, gl::COMPILE_AND_EXECUTE]);
+            plan(format!("glNewList({name}, {mode:#x})"), E | V | O, move |gl, _| gl.new_list(name, mode))
+        }
+        1 | 2 => plan("glEndList()".into(), O, |gl, _| gl.end_list()),
+        3 | 4 => plan_in_begin(format!("glCallList({name})"), ANY, move |gl, _| gl.call_list(name)),
+        5 => {
+            let ty = rng.enumerant(&[gl::BYTE, gl::UNSIGNED_BYTE, gl::_2_BYTES, gl::_4_BYTES, gl::FLOAT]);
+            let n = rng.range(-1, 3) as GLsizei;
+            let names: Vec<u8> = (0..12).map(|_| rng.below(4) as u8).collect();
+            plan_in_begin(format!("glCallLists({n}, {ty:#x}, …)"), ANY, move |gl, _| {
+                gl.call_lists(n, ty, &names)
+            })
+        }
+        6 => {
+            let range = rng.range(-1, 4) as GLsizei;
+            plan(format!("glGenLists({range})"), V | O | M, move |gl, _| {
+                gl.gen_lists(range);
+            })
+        }
+        7 => {
+            let range = rng.range(-1, 4) as GLsizei;
+            plan(format!("glDeleteLists({name}, {range})"), V | O, move |gl, _| gl.delete_lists(name, range))
+        }
+        _ => {
+            let base = rng.range(0, 3) as GLuint;
+            plan(format!("glListBase({base}), glIsList({name})"), O, move |gl, _| {
+                gl.list_base(base);
+                gl.is_list(name);
+            })
+        }
+    }
+}
+
 const GENERATORS: &[(u32, Generator)] = &[
     (3, gen_enable),
     (1, gen_is_enabled),
@@ -1289,6 +1337,7 @@ const GENERATORS: &[(u32, Generator)] = &[
     (5, gen_immediate_draw),
     (2, gen_query),
     (3, gen_misc),
+    (4, gen_lists),
 ];
 
 /// The generators legal between Begin and End, favoured while inside.
