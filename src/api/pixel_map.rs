@@ -251,6 +251,9 @@ impl Gl {
         }
         if self.lists.recording {
             // Validation waits for the list's execution; the values are read now.
+            if values.is_null() && (1..=256).contains(&mapsize) && PixelMapName::try_from(map).is_ok() {
+                return self.fail(GlError::invalid_value(T::SET, "values is a null pointer"));
+            }
             let values = if values.is_null() || !(1..=256).contains(&mapsize) {
                 &[][..]
             } else {

@@ -373,6 +373,8 @@ impl Gl {
         // SAFETY: the caller's contract.
         match unsafe { self.unpack_source("glBitmap", bitmap.cast(), extent) } {
             Ok(source) => self.bitmap_from(width, height, xorig, yorig, xmove, ymove, source),
+            // In a list the null pointer's error waits for the execution.
+            Err(e) if self.lists.recording => self.fail(e),
             Err(e) if !self.in_begin_end() => self.errors.record(e),
             Err(_) => self
                 .errors
@@ -532,14 +534,13 @@ impl Gl {
             // Validation waits for the list's execution; the pixels are read now.
             let extent = self.draw_pixels_extent(width, height, format, type_);
             // SAFETY: the caller's contract.
-            let source = unsafe { self.unpack_source("glDrawPixels", pixels, extent) };
-            return self.draw_pixels_from(
-                width,
-                height,
-                format,
-                type_,
-                source.unwrap_or(UnpackSource::Client(&[])),
-            );
+            return match unsafe { self.unpack_source("glDrawPixels", pixels, extent) } {
+                Ok(source) => self.draw_pixels_from(width, height, format, type_, source),
+                // A null pointer with valid arguments: its error, at execution.
+                Err(e) if extent > 0 => self.fail(e),
+                // Invalid arguments: the execution finds them.
+                Err(_) => self.draw_pixels_from(width, height, format, type_, UnpackSource::Client(&[])),
+            };
         }
         match self.plan_draw_pixels(width, height, format, type_) {
             Err(e) => self.errors.record(e),

@@ -309,7 +309,7 @@ impl Gl {
             stipple_layout("glPolygonStipple", &self.state.pixel_store.unpack).map_or(0, |l| l.extent());
         if mask.is_null() && extent > 0 {
             let e = GlError::invalid_value("glPolygonStipple", "mask is a null pointer");
-            return self.errors.record(e);
+            return self.fail(e);
         }
         // SAFETY: the caller's contract; `extent ≤ isize::MAX` (PixelLayout).
         let bytes =

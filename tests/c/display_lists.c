@@ -4,8 +4,9 @@
  * Lists compiled from C: immediate mode, vertex arrays (dereferenced when compiled: the
  * arrays change before the call), glDrawPixels (unpacked when compiled), nested calls and
  * glCallLists with a base, each read back. Then what the C API must survive: glCallLists
- * with a NULL pointer (GL_INVALID_VALUE, never a dereference) and with n = 0, and a list
- * that calls itself (the nesting limit ends it).
+ * with a NULL pointer (GL_INVALID_VALUE, never a dereference) and with n = 0, null pixel
+ * pointers compiled into a list (GL_INVALID_VALUE when it executes), and a list that
+ * calls itself (the nesting limit ends it).
  */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -111,6 +112,18 @@ int main(void) {
     CHECK_GL_ERROR(GL_NO_ERROR);
     glCallLists(1, 0x1234, offsets);
     CHECK_GL_ERROR(GL_INVALID_ENUM);
+    /* Null pixel pointers in a list: the error waits for the execution. */
+    GLuint nulls = glGenLists(1);
+    glNewList(nulls, GL_COMPILE);
+    glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glBitmap(8, 8, 0, 0, 0, 0, NULL);
+    glPolygonStipple(NULL);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 2, NULL);
+    glEndList();
+    CHECK_GL_ERROR(GL_NO_ERROR);
+    glCallList(nulls);
+    CHECK_GL_ERROR(GL_INVALID_VALUE);
+    glDeleteLists(nulls, 1);
     GLuint self = glGenLists(1);
     glNewList(self, GL_COMPILE);
     glTranslatef(1, 0, 0);
