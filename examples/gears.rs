@@ -4,9 +4,10 @@
 //! matrices; lit by one directional light, flat-shaded teeth and a smooth-shaded hub.
 //!
 //! `cargo run --release --example gears -- gears.png --frames 200` also times 200 frames
-//! drawn from the lists against the same calls issued in immediate mode each frame
-//! (300×300, the size glxgears opens), whole frames and geometry only (every polygon
-//! culled, so that the rasterizer's share does not hide the submission's).
+//! drawn from the lists against the same calls issued in immediate mode each frame, in
+//! alternating blocks, whole frames and geometry only (every polygon culled, so that the
+//! rasterizer's share does not hide the submission's); at 300×300, the size glxgears
+//! opens, or `--size WIDTHxHEIGHT`.
 
 use minigl::Context;
 use minigl::gl;
@@ -171,9 +172,9 @@ fn draw(angle: f32, lists: Option<u32>) {
     gl::PopMatrix();
 }
 
-/// Frames per second of `frames` frames, each finished. With `geometry_only`, every
-/// polygon is culled after the vertex stage: what remains is the cost of issuing the
-/// commands (or replaying the lists) and transforming and lighting the vertices.
+/// Seconds for `frames` frames, each finished. With `geometry_only`, every polygon is
+/// culled after the vertex stage: what remains is the cost of issuing the commands (or
+/// replaying the lists) and transforming and lighting the vertices.
 fn time(frames: u32, lists: Option<u32>, geometry_only: bool) -> f64 {
     gl::CullFace(if geometry_only { gl::FRONT_AND_BACK } else { gl::BACK });
     draw(0.0, lists);
@@ -183,29 +184,47 @@ fn time(frames: u32, lists: Option<u32>, geometry_only: bool) -> f64 {
         draw(frame as f32 * 2.0, lists);
         gl::Finish();
     }
-    let rate = frames as f64 / start.elapsed().as_secs_f64();
+    let seconds = start.elapsed().as_secs_f64();
     gl::CullFace(gl::BACK);
-    rate
+    seconds
+}
+
+/// Frames per second from the lists and in immediate mode, measured in alternating
+/// blocks so that a machine whose speed drifts slows both alike.
+fn compare(frames: u32, lists: u32, geometry_only: bool) -> (f64, f64) {
+    const BLOCKS: u32 = 10;
+    let per_block = frames.div_ceil(BLOCKS).max(1);
+    let (mut from_lists, mut immediate) = (0.0, 0.0);
+    for _ in 0..BLOCKS {
+        immediate += time(per_block, None, geometry_only);
+        from_lists += time(per_block, Some(lists), geometry_only);
+    }
+    let total = (per_block * BLOCKS) as f64;
+    (total / from_lists, total / immediate)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let mut path = "gears.png".to_string();
     let mut frames = None;
+    let (mut w, mut h) = (300, 300);
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--frames" => frames = Some(args.next().ok_or("--frames needs a count")?.parse::<u32>()?),
+            "--size" => {
+                let size = args.next().ok_or("--size needs WIDTHxHEIGHT")?;
+                let (sw, sh) = size.split_once('x').ok_or("--size needs WIDTHxHEIGHT")?;
+                (w, h) = (sw.parse()?, sh.parse()?);
+            }
             _ => path = arg,
         }
     }
-    let (w, h) = (300, 300);
     let ctx = Context::builder(w, h).depth_bits(24).build()?;
     ctx.make_current()?;
     let lists = init(w, h);
     if let Some(frames) = frames {
         for (what, geometry_only) in [("frames", false), ("geometry only (all culled)", true)] {
-            let immediate = time(frames, None, geometry_only);
-            let from_lists = time(frames, Some(lists), geometry_only);
+            let (from_lists, immediate) = compare(frames, lists, geometry_only);
             println!(
                 "{w}x{h} {what}: display lists {from_lists:.0} frames/s, immediate mode {immediate:.0} \
                  frames/s ({:.2}x)",
