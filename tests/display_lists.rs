@@ -909,3 +909,40 @@ fn arrays_and_indices_in_buffer_objects_are_read_when_the_list_is_compiled() {
         assert_eq!(gl.get_error(), gl::INVALID_OPERATION);
     })
 }
+
+#[test]
+fn a_list_redefined_and_deleted_in_one_context_while_another_calls_it() {
+    let a = Context::builder(8, 8).build().unwrap();
+    let b = Context::builder(8, 8).share_with(&a).build().unwrap();
+    a.with(|gl| {
+        gl.new_list(1, gl::COMPILE);
+        quad(gl, [1.0, 0.0, 0.0]);
+        gl.end_list();
+    })
+    .unwrap();
+    let caller = std::thread::spawn(move || {
+        b.make_current().unwrap();
+        for _ in 0..2000 {
+            gl::CallList(1);
+            // Whichever version ran (or none, while deleted), the frame is whole.
+            let mut p = [0u8; 4];
+            // SAFETY: four bytes for one RGBA pixel.
+            unsafe { gl::ReadPixels(4, 4, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, p.as_mut_ptr().cast()) };
+            assert!(p[3] == 0 || p == [255, 0, 0, 255] || p == [0, 0, 255, 255], "{p:?}");
+        }
+        assert_eq!(gl::GetError(), gl::NO_ERROR);
+        Context::release_current();
+    });
+    for i in 0..2000 {
+        a.with(|gl| match i % 3 {
+            0 => gl.delete_lists(1, 1),
+            _ => {
+                gl.new_list(1, gl::COMPILE);
+                quad(gl, if i % 2 == 0 { [1.0, 0.0, 0.0] } else { [0.0, 0.0, 1.0] });
+                gl.end_list();
+            }
+        })
+        .unwrap();
+    }
+    caller.join().unwrap();
+}
