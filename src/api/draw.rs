@@ -21,8 +21,8 @@ use glam::Vec4;
 use std::sync::Arc;
 
 /// Which vertex batch a draw draws.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Batch {
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Batch<'a> {
     /// `glBegin` … `glEnd`'s.
     Immediate,
     /// An array draw's, vertex by vertex.
@@ -30,6 +30,8 @@ pub(crate) enum Batch {
     /// An indexed array draw's distinct vertices, assembled through its element list
     /// (`array_draw::Scratch::elements`).
     ArrayElements,
+    /// A display list's stored batch, drawn as compiled (`lists.rs`).
+    Stored(&'a crate::pipeline::vertex::VertexBatch),
 }
 
 impl Gl {
@@ -120,7 +122,7 @@ impl Gl {
 
     /// Draws the immediate-mode batch, or the batch an array draw fetched
     /// (`array_draw.rs`).
-    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, batch: Batch) {
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, batch: Batch<'_>) {
         if !self.renders() {
             return self.feedback_batch(mode, batch);
         }
@@ -133,6 +135,7 @@ impl Gl {
             Batch::Immediate => (&self.immediate_vertices, None),
             Batch::Arrays => (&self.array_vertices, None),
             Batch::ArrayElements => (&self.array_vertices, Some(self.array_scratch.elements())),
+            Batch::Stored(vertices) => (vertices, None),
         };
         let scratch = &mut self.draw_scratch;
         match self.raster_backend {
@@ -155,7 +158,7 @@ impl Gl {
 
     /// A draw in `GL_SELECT` or `GL_FEEDBACK` mode (§5.2–§5.3): the geometry stages
     /// only, ending in the mode's sink (`pipeline::feedback`); nothing is rasterized.
-    fn feedback_batch(&mut self, mode: PrimitiveMode, batch: Batch) {
+    fn feedback_batch(&mut self, mode: PrimitiveMode, batch: Batch<'_>) {
         let mut state = self.draw_state(mode);
         // Feedback reports texture unit 0's coordinates, which the vertex stage then
         // writes.
@@ -172,6 +175,7 @@ impl Gl {
             Batch::Immediate => (&self.immediate_vertices, None),
             Batch::Arrays => (&self.array_vertices, None),
             Batch::ArrayElements => (&self.array_vertices, Some(self.array_scratch.elements())),
+            Batch::Stored(vertices) => (vertices, None),
         };
         let r = &mut self.render;
         match r.sink() {

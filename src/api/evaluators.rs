@@ -17,6 +17,7 @@
 use super::{Gl, StateValue};
 use crate::enums as gl;
 use crate::error::GlError;
+use crate::objects::list::{Command, Map1Command, Map2Command};
 use crate::state::Cap;
 use crate::state::evaluators::{MAX_EVAL_ORDER, Map1, Map2, MapTarget};
 use crate::types::*;
@@ -200,6 +201,16 @@ impl Gl {
         point: impl Fn(usize) -> f32,
     ) {
         const CALL: &str = "glMap1";
+        if self.lists.recording {
+            // The values the command reads, copied now (§5.4); the rest is not kept.
+            let needed = map1_target(target).and_then(|t| {
+                let (order, stride) = (usize::try_from(order).ok()?, usize::try_from(stride).ok()?);
+                order.checked_sub(1)?.checked_mul(stride)?.checked_add(t.components())
+            });
+            let points = (0..needed.unwrap_or(0).min(len)).map(point).collect();
+            let m = Map1Command { target, domain: [u1, u2], stride, order, points };
+            return self.compile(Command::Map1(Box::new(m)));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -283,6 +294,18 @@ impl Gl {
         point: impl Fn(usize) -> f32,
     ) {
         const CALL: &str = "glMap2";
+        if self.lists.recording {
+            let [ustride, uorder, vstride, vorder] = layout;
+            let needed = map2_target(target).and_then(|t| {
+                let [us, uo, vs, vo] = [ustride, uorder, vstride, vorder].map(|v| usize::try_from(v).ok());
+                let u = uo?.checked_sub(1)?.checked_mul(us?)?;
+                let v = vo?.checked_sub(1)?.checked_mul(vs?)?;
+                u.checked_add(v)?.checked_add(t.components())
+            });
+            let points = (0..needed.unwrap_or(0).min(len)).map(point).collect();
+            let m = Map2Command { target, domain, layout, points };
+            return self.compile(Command::Map2(Box::new(m)));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -426,7 +449,10 @@ impl Gl {
         self.eval_coord1(u as f64)
     }
 
-    fn eval_coord1(&mut self, u: f64) {
+    pub(crate) fn eval_coord1(&mut self, u: f64) {
+        if self.lists.recording {
+            return self.compile(Command::EvalCoord1(u));
+        }
         let Some(vertex_target) = self.vertex_map(false) else { return };
         let e = &self.state.eval;
         let eval = |t: MapTarget| eval_map1(e.map1(t), t.components(), u);
@@ -451,7 +477,10 @@ impl Gl {
         self.eval_coord2(u as f64, v as f64)
     }
 
-    fn eval_coord2(&mut self, u: f64, v: f64) {
+    pub(crate) fn eval_coord2(&mut self, u: f64, v: f64) {
+        if self.lists.recording {
+            return self.compile(Command::EvalCoord2(u, v));
+        }
         let Some(vertex_target) = self.vertex_map(true) else { return };
         let e = &self.state.eval;
         let eval = |t: MapTarget| eval_map2(e.map2(t), t.components(), u, v);
@@ -495,6 +524,9 @@ impl Gl {
     /// `glMapGrid1f` (§5.1).
     pub fn map_grid1f(&mut self, un: GLint, u1: GLfloat, u2: GLfloat) {
         const CALL: &str = "glMapGrid1";
+        if self.lists.recording {
+            return self.compile(Command::MapGrid1(un, u1, u2));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -509,6 +541,9 @@ impl Gl {
     /// `glMapGrid2f` (§5.1).
     pub fn map_grid2f(&mut self, un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
         const CALL: &str = "glMapGrid2";
+        if self.lists.recording {
+            return self.compile(Command::MapGrid2(Box::new((un, u1, u2, vn, v1, v2))));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -543,12 +578,18 @@ impl Gl {
 
     /// `glEvalPoint1` (§5.1): `glEvalCoord1` at grid point i.
     pub fn eval_point1(&mut self, i: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::EvalPoint1(i));
+        }
         let u = self.grid1(i);
         self.eval_coord1(u)
     }
 
     /// `glEvalPoint2` (§5.1): `glEvalCoord2` at grid point (i, j).
     pub fn eval_point2(&mut self, i: GLint, j: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::EvalPoint2(i, j));
+        }
         let (u, v) = self.grid2(i, j);
         self.eval_coord2(u, v)
     }
@@ -557,6 +598,9 @@ impl Gl {
     /// i1 … i2.
     pub fn eval_mesh1(&mut self, mode: GLenum, i1: GLint, i2: GLint) {
         const CALL: &str = "glEvalMesh1";
+        if self.lists.recording {
+            return self.compile(Command::EvalMesh1(mode, i1, i2));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -580,6 +624,9 @@ impl Gl {
     /// `GL_POINT` the grid's points.
     pub fn eval_mesh2(&mut self, mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
         const CALL: &str = "glEvalMesh2";
+        if self.lists.recording {
+            return self.compile(Command::EvalMesh2(mode, Box::new([i1, i2, j1, j2])));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }

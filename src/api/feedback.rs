@@ -22,6 +22,7 @@
 use super::{Gl, StateValue};
 use crate::enums as gl;
 use crate::error::GlError;
+use crate::objects::list::Command;
 use crate::pipeline::feedback::{FeedbackSink, FeedbackVertex};
 use crate::types::*;
 
@@ -415,6 +416,9 @@ impl Gl {
 
     /// `glPassThrough` (§5.3): a marker in the feedback buffer; ignored in other modes.
     pub fn pass_through(&mut self, token: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::PassThrough(token));
+        }
         if self.reject_in_begin_end("glPassThrough") {
             return;
         }
@@ -433,6 +437,9 @@ impl Gl {
 
     /// `glInitNames` (§5.2): empties the name stack.
     pub fn init_names(&mut self) {
+        if self.lists.recording {
+            return self.compile(Command::InitNames);
+        }
         if self.name_command("glInitNames") {
             let s = &mut self.render.selection;
             s.write_hit_record();
@@ -442,6 +449,9 @@ impl Gl {
 
     /// `glPushName` (§5.2): `GL_STACK_OVERFLOW` on a full stack.
     pub fn push_name(&mut self, name: GLuint) {
+        if self.lists.recording {
+            return self.compile(Command::PushName(name));
+        }
         const CALL: &str = "glPushName";
         if !self.name_command(CALL) {
             return;
@@ -458,6 +468,9 @@ impl Gl {
 
     /// `glPopName` (§5.2): `GL_STACK_UNDERFLOW` on an empty stack.
     pub fn pop_name(&mut self) {
+        if self.lists.recording {
+            return self.compile(Command::PopName);
+        }
         const CALL: &str = "glPopName";
         if !self.name_command(CALL) {
             return;
@@ -473,6 +486,9 @@ impl Gl {
     /// `glLoadName` (§5.2): replaces the top of the stack; `GL_INVALID_OPERATION` on an
     /// empty stack.
     pub fn load_name(&mut self, name: GLuint) {
+        if self.lists.recording {
+            return self.compile(Command::LoadName(name));
+        }
         const CALL: &str = "glLoadName";
         if !self.name_command(CALL) {
             return;

@@ -23,6 +23,7 @@ mod get;
 pub mod immediate;
 mod lighting;
 mod line_point;
+mod lists;
 mod matrix;
 mod params;
 mod pixel_map;
@@ -77,6 +78,8 @@ pub struct Gl {
     /// `glRenderMode` and the selection and feedback buffers (`feedback.rs`).
     pub(crate) render: feedback::RenderModeState,
     pub(crate) feedback_scratch: crate::pipeline::feedback::Scratch,
+    /// The display list being defined and the lists executing (`lists.rs`).
+    pub(crate) lists: lists::ListState,
 }
 
 impl Gl {
@@ -106,6 +109,7 @@ impl Gl {
             pixel_scratch: Default::default(),
             render: Default::default(),
             feedback_scratch: Default::default(),
+            lists: Default::default(),
         }
     }
 

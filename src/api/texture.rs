@@ -20,6 +20,7 @@ use super::pixel_rect::{UnpackSource, format_type};
 use super::{Gl, StateValue};
 use crate::enums as gl;
 use crate::error::{GlError, GlResult};
+use crate::objects::list::{Command, TexImageCommand, TexSubImageCommand};
 use crate::objects::lock;
 use crate::objects::texture::{
     BaseFormat, CompareFunc, DepthMode, Filter, Level, Texels, Texture, TextureData, TextureTarget, Wrap,
@@ -202,6 +203,9 @@ impl Gl {
     /// to another target is `GL_INVALID_OPERATION`.
     pub fn bind_texture(&mut self, target: GLenum, texture: GLuint) {
         const CALL: &str = "glBindTexture";
+        if self.lists.recording {
+            return self.compile(Command::BindTexture(target, texture));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -229,6 +233,11 @@ impl Gl {
     /// names that are not textures are skipped.
     pub fn prioritize_textures(&mut self, n: GLsizei, textures: &[GLuint], priorities: &[GLclampf]) {
         const CALL: &str = "glPrioritizeTextures";
+        if self.lists.recording {
+            let n = n.max(0) as usize;
+            let pairs = textures.iter().copied().zip(priorities.iter().copied()).take(n).collect();
+            return self.compile(Command::PrioritizeTextures(pairs));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -271,6 +280,9 @@ impl Gl {
     /// `glActiveTexture` (§2.7): `GL_TEXTUREi`, i below `GL_MAX_TEXTURE_UNITS`.
     pub fn active_texture(&mut self, texture: GLenum) {
         const CALL: &str = "glActiveTexture";
+        if self.lists.recording {
+            return self.compile(Command::ActiveTexture(texture));
+        }
         let unit = texture.wrapping_sub(gl::TEXTURE0) as usize;
         if unit >= MAX_TEXTURE_UNITS {
             return self.errors.record(GlError::invalid_enum(CALL, "texture", texture));
@@ -450,6 +462,16 @@ impl Gl {
         source: Option<UnpackSource<'_>>,
     ) {
         let call = ["glTexImage1D", "glTexImage2D", "glTexImage3D"][dims.clamp(1, 3) - 1];
+        // Proxy images execute immediately (§5.4); others record with their pixels.
+        if self.lists.recording && image_target(target, dims).is_some_and(|at| !at.proxy) {
+            let pixels = source.map(|source| {
+                let extent = self.image_extent(call, dims, size, format, type_);
+                self.capture_pixels(call, source, extent)
+            });
+            let t =
+                TexImageCommand { dims, target, level, internal_format, size, border, format, type_, pixels };
+            return self.compile(Command::TexImage(Box::new(t)));
+        }
         let r = (|| {
             let spec =
                 self.plan_image(call, dims, target, level, internal_format, size, border, format, type_)?;
@@ -614,6 +636,24 @@ impl Gl {
         )
     }
 
+    /// The unpack extent of an image command's pixels (0 when its arguments are
+    /// invalid: the command then fails before reading).
+    fn image_extent(
+        &self,
+        call: &'static str,
+        dims: usize,
+        size: [GLsizei; 3],
+        format: GLenum,
+        type_: GLenum,
+    ) -> usize {
+        let Ok(ft) = format_type(call, format, type_) else { return 0 };
+        let mut sizes = [1usize; 3];
+        for (s, out) in size.iter().zip(&mut sizes).take(dims) {
+            *out = (*s).max(0) as usize;
+        }
+        Self::image_layout(call, ft, sizes, &self.state.pixel_store.unpack).map_or(0, |(_, _, extent)| extent)
+    }
+
     /// `glTexImage*` from a C pointer: client memory, or with a pixel unpack buffer
     /// bound, an offset into it; null client memory leaves the texels undefined.
     ///
@@ -686,6 +726,12 @@ impl Gl {
         source: UnpackSource<'_>,
     ) {
         let call = ["glTexSubImage1D", "glTexSubImage2D", "glTexSubImage3D"][dims.clamp(1, 3) - 1];
+        if self.lists.recording {
+            let extent = self.image_extent(call, dims, size, format, type_);
+            let pixels = self.capture_pixels(call, source, extent);
+            let t = TexSubImageCommand { dims, target, level, offset, size, format, type_, pixels };
+            return self.compile(Command::TexSubImage(Box::new(t)));
+        }
         if self.reject_in_begin_end(call) {
             return;
         }
@@ -959,6 +1005,20 @@ impl Gl {
         border: GLint,
     ) {
         let call = if dims == 1 { "glCopyTexImage1D" } else { "glCopyTexImage2D" };
+        if self.lists.recording {
+            let args = [
+                dims as GLint,
+                target as GLint,
+                level,
+                internal_format as GLint,
+                x,
+                y,
+                width,
+                height,
+                border,
+            ];
+            return self.compile(Command::CopyTexImage(Box::new(args)));
+        }
         let r = (|| {
             // Validated as the matching glTexImage with data of the internal format's kind.
             let depth = base_format(internal_format as GLint) == Some(BaseFormat::DepthComponent);
@@ -1020,6 +1080,11 @@ impl Gl {
     ) {
         let call =
             ["glCopyTexSubImage1D", "glCopyTexSubImage2D", "glCopyTexSubImage3D"][dims.clamp(1, 3) - 1];
+        if self.lists.recording {
+            let [xo, yo, zo] = offset;
+            let args = [dims as GLint, target as GLint, level, xo, yo, zo, x, y, width, height];
+            return self.compile(Command::CopyTexSubImage(Box::new(args)));
+        }
         if self.reject_in_begin_end(call) {
             return;
         }
@@ -1087,6 +1152,9 @@ impl Gl {
     /// above, down to 1×1.
     pub fn generate_mipmap(&mut self, target: GLenum) {
         const CALL: &str = "glGenerateMipmap";
+        if self.lists.recording {
+            return self.compile(Command::GenerateMipmap(target));
+        }
         if self.reject_in_begin_end(CALL) {
             return;
         }
@@ -1115,18 +1183,30 @@ impl Gl {
     // ---- Parameters (§3.8.4) --------------------------------------------------------
 
     pub fn tex_parameteri(&mut self, target: GLenum, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::TexParameteri(target, pname, param));
+        }
         self.tex_parameter_scalar("glTexParameteri", target, pname, Values::Ints(&[param]))
     }
 
     pub fn tex_parameterf(&mut self, target: GLenum, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::TexParameterf(target, pname, param));
+        }
         self.tex_parameter_scalar("glTexParameterf", target, pname, Values::Floats(&[param]))
     }
 
     pub fn tex_parameteriv(&mut self, target: GLenum, pname: GLenum, params: &[GLint]) {
+        if self.lists.recording {
+            return self.compile(Command::TexParameteriv(target, pname, params.into()));
+        }
         self.tex_parameter("glTexParameteriv", target, pname, Values::Ints(params))
     }
 
     pub fn tex_parameterfv(&mut self, target: GLenum, pname: GLenum, params: &[GLfloat]) {
+        if self.lists.recording {
+            return self.compile(Command::TexParameterfv(target, pname, params.into()));
+        }
         self.tex_parameter("glTexParameterfv", target, pname, Values::Floats(params))
     }
 
@@ -1524,18 +1604,30 @@ impl Gl {
     // ---- Environment (§3.8.13) ------------------------------------------------------
 
     pub fn tex_envi(&mut self, target: GLenum, pname: GLenum, param: GLint) {
+        if self.lists.recording {
+            return self.compile(Command::TexEnvi(target, pname, param));
+        }
         self.tex_env_scalar("glTexEnvi", target, pname, Values::Ints(&[param]))
     }
 
     pub fn tex_envf(&mut self, target: GLenum, pname: GLenum, param: GLfloat) {
+        if self.lists.recording {
+            return self.compile(Command::TexEnvf(target, pname, param));
+        }
         self.tex_env_scalar("glTexEnvf", target, pname, Values::Floats(&[param]))
     }
 
     pub fn tex_enviv(&mut self, target: GLenum, pname: GLenum, params: &[GLint]) {
+        if self.lists.recording {
+            return self.compile(Command::TexEnviv(target, pname, params.into()));
+        }
         self.tex_env("glTexEnviv", target, pname, Values::Ints(params))
     }
 
     pub fn tex_envfv(&mut self, target: GLenum, pname: GLenum, params: &[GLfloat]) {
+        if self.lists.recording {
+            return self.compile(Command::TexEnvfv(target, pname, params.into()));
+        }
         self.tex_env("glTexEnvfv", target, pname, Values::Floats(params))
     }
 

@@ -45,6 +45,8 @@ pub struct SavedAttrib {
     /// `GL_TEXTURE_BIT` (tables 6.19–6.21): the active unit, each unit's bindings and
     /// environment, and the parameters of each bound object.
     pub textures: Option<SavedTextures>,
+    /// `GL_LIST_BIT`: the list base.
+    pub list_base: Option<u32>,
 }
 
 /// The `GL_TEXTURE_BIT` group.

@@ -356,6 +356,8 @@ pub struct GlState {
     pub textures: texture::TextureState,
     pub attrib_stack: Vec<attrib::SavedAttrib>,
     pub client_attrib_stack: Vec<attrib::SavedClientAttrib>,
+    /// `glListBase`'s offset (GL 2.1 §5.4; the `GL_LIST_BIT` group).
+    pub list_base: u32,
 }
 
 impl GlState {
@@ -402,6 +404,7 @@ impl GlState {
             textures: Default::default(),
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            list_base: 0,
         }
     }
 }
