@@ -24,8 +24,8 @@
 use super::fragment_ops::FragmentOps;
 use super::framebuffer::{ColorRows, RenderTarget, Rgba8};
 use super::phong::PhongShading;
-use super::raster::Fragment;
-use super::vertex::slot;
+use super::raster::{Fragment, Quad};
+use super::vertex::{Varyings, slot};
 use std::sync::Arc;
 
 /// Per-draw fragment state, resolved once.
@@ -161,15 +161,14 @@ pub fn to_unorm8(c: f32) -> u8 {
 /// colour, or under Phong shading the colours lit here; then colour sum (GL 2.1 §3.9)
 /// and fog (§3.10) as the draw enabled them.
 #[inline]
-fn shade(state: &FragmentState, fragment: &Fragment) -> Rgba8 {
-    let v = &fragment.varyings;
+fn shade(state: &FragmentState, v: &Varyings, front_facing: bool) -> Rgba8 {
     let (mut c, secondary) = match &state.phong {
         None => {
             let at = |k: usize| [v[k], v[k + 1], v[k + 2], v[k + 3]];
             (at(slot::COLOR), at(slot::SECONDARY_COLOR))
         }
         Some(phong) => {
-            let lit = phong.lit(v, fragment.front_facing);
+            let lit = phong.lit(v, front_facing);
             (lit.primary, lit.secondary)
         }
     };
@@ -187,8 +186,22 @@ fn shade(state: &FragmentState, fragment: &Fragment) -> Rgba8 {
 /// Shades one fragment, runs the per-fragment operations and writes it.
 #[inline]
 pub fn process(fb: &mut RenderTarget, state: &FragmentState, fragment: &Fragment) {
-    let color = shade(state, fragment);
+    let color = shade(state, &fragment.varyings, fragment.front_facing);
     process_rgba8(fb, state, fragment.x, fragment.y, fragment.z, fragment.front_facing, color);
+}
+
+/// Shades the covered lanes of a quad, runs the per-fragment operations on each and
+/// writes them: the general loop's unit (the helper lanes' varyings are there for what
+/// needs differences across the quad; the fixed-function colour does not).
+#[inline]
+pub fn process_quad(fb: &mut RenderTarget, state: &FragmentState, quad: &Quad) {
+    for lane in 0..4 {
+        if quad.mask & (1 << lane) != 0 {
+            let color = shade(state, &quad.varyings[lane], quad.front_facing);
+            let (x, y) = (quad.x + lane % 2, quad.y + lane / 2);
+            process_rgba8(fb, state, x, y, quad.z[lane], quad.front_facing, color);
+        }
+    }
 }
 
 /// Runs the per-fragment operations on a fragment whose colour is already 8-bit fixed
@@ -268,10 +281,10 @@ mod tests {
         let fog = Fog { equation: FogEquation::linear(0.0, 4.0), color: [1.0, 0.5, 0.0] };
         let state = FragmentState::new([true; 4], true, false).with_coloring(false, Some(fog));
         // c = 1: f = 0.75 → 0.75·(0.2, 0.2, 0.2) + 0.25·(1, 0.5, 0) = (0.4, 0.275, 0.15).
-        let color = shade(&state, &fragment_with([0.2, 0.2, 0.2, 0.6], [0.0; 4], 1.0));
+        let color = shade(&state, &fragment_with([0.2, 0.2, 0.2, 0.6], [0.0; 4], 1.0).varyings, true);
         assert_eq!(color, [to_unorm8(0.4), to_unorm8(0.275), to_unorm8(0.15), to_unorm8(0.6)]);
         // Beyond the end: the fog colour, alpha still the fragment's.
-        let color = shade(&state, &fragment_with([0.2, 0.2, 0.2, 0.6], [0.0; 4], 9.0));
+        let color = shade(&state, &fragment_with([0.2, 0.2, 0.2, 0.6], [0.0; 4], 9.0).varyings, true);
         assert_eq!(color, [255, 128, 0, 153]);
         assert_eq!(fog.blend_rgba8([0, 0, 0, 77], 0.5), [128, 64, 0, 77]);
     }
@@ -281,12 +294,12 @@ mod tests {
         let on = FragmentState::new([true; 4], true, false).with_coloring(true, None);
         let off = FragmentState::new([true; 4], true, false);
         let f = fragment_with([0.5, 0.25, 0.0, 0.4], [0.75, 0.25, 0.5, 1.0], 0.0);
-        assert_eq!(shade(&on, &f), [255, 128, 128, 102]);
-        assert_eq!(shade(&off, &f), [128, 64, 0, 102]);
+        assert_eq!(shade(&on, &f.varyings, true), [255, 128, 128, 102]);
+        assert_eq!(shade(&off, &f.varyings, true), [128, 64, 0, 102]);
         // The sum comes before fog: a full-strength fog of colour 0 scales the sum.
         let fog = Fog { equation: FogEquation::Exp { density: 0.0 }, color: [0.0; 3] };
         let f = fragment_with([0.25, 0.0, 0.0, 1.0], [0.25, 0.5, 0.0, 0.0], 5.0);
-        assert_eq!(shade(&on.with_coloring(true, Some(fog)), &f), [128, 128, 0, 255]);
+        assert_eq!(shade(&on.with_coloring(true, Some(fog)), &f.varyings, true), [128, 128, 0, 255]);
     }
 
     #[test]

@@ -166,9 +166,10 @@ const FLAT: u8 = 0;
 const AFFINE: u8 = 1;
 const PERSPECTIVE: u8 = 2;
 
-/// Every state: each covered pixel through the per-fragment path of `fragment`.
+/// Every state: the block's 2×2 quads, each covered lane through the per-fragment
+/// operations of `fragment`.
 fn general_block(t: &mut RenderTarget, s: &FragmentState, tri: &Triangle, bx: usize, by: usize, mask: u64) {
-    tri.block_fragments(bx, by, mask, |f| fragment::process(t, s, f));
+    tri.block_quads(bx, by, mask, |q| fragment::process_quad(t, s, q));
 }
 
 /// A plane over a block, in parts: [`Plane::row`] for each of the block's eight rows

@@ -29,7 +29,7 @@
 //! that produced it — which is what keeps the binned back end bit-identical to the
 //! immediate one and a scalar evaluation equal to a lane-wise one.
 
-use super::{FLAT_VARYINGS, FlatColors, Fragment};
+use super::{FLAT_VARYINGS, FlatColors, Fragment, Quad};
 use crate::pipeline::clear::PixelRect;
 use crate::pipeline::vertex::{MAX_VARYINGS, Varyings};
 use crate::pipeline::viewport::WindowVertex;
@@ -565,6 +565,42 @@ impl Triangle {
         }
     }
 
+    /// The covered pixels of the block at (bx, by) (mask bit `8·ly + lx`) as the 2×2
+    /// quads that hold any of them, helper lanes included (`raster::Quad`), the block's
+    /// lower quad row first. Each pixel's depth and varyings are those
+    /// [`Triangle::block_fragments`] gives it.
+    pub fn block_quads(&self, bx: usize, by: usize, mask: u64, mut emit: impl FnMut(&Quad)) {
+        let mut q = Quad {
+            x: 0,
+            y: 0,
+            mask: 0,
+            z: [0.0; 4],
+            varyings: [[0.0; MAX_VARYINGS]; 4],
+            front_facing: self.front_facing,
+        };
+        for qy in 0..BLOCK / 2 {
+            let rows = mask >> (2 * qy * BLOCK);
+            if rows & 0xFFFF == 0 {
+                continue;
+            }
+            for qx in 0..BLOCK / 2 {
+                let bits = rows >> (2 * qx);
+                let lanes = (bits & 0b11) | (bits >> (BLOCK - 2) & 0b1100);
+                if lanes == 0 {
+                    continue;
+                }
+                (q.x, q.y, q.mask) = (bx + 2 * qx, by + 2 * qy, lanes as u8);
+                for lane in 0..4 {
+                    let (x, y) = (q.x + lane % 2, q.y + lane / 2);
+                    let (fx, fy) = self.offsets(x, y);
+                    q.z[lane] = self.z.at(fx, fy);
+                    self.varyings_at(x, y, &mut q.varyings[lane]);
+                }
+                emit(&q);
+            }
+        }
+    }
+
     /// The interpolated varyings of the fragment at window pixel (x, y): the scalar
     /// form of the fragment core's lane-wise evaluation, value for value.
     pub fn varyings_at(&self, x: usize, y: usize, out: &mut Varyings) {
@@ -806,6 +842,42 @@ mod tests {
         let mut none = 0;
         fragments([&a, &b, &wv(2.0, 0.0, 0.0)], 1, None, bounds, |_, _, _, _| none += 1);
         assert_eq!(none, 0);
+    }
+
+    #[test]
+    fn quads_hold_the_covered_pixels_with_their_helpers() {
+        // A perspective triangle over several blocks: its quads cover exactly the
+        // pixels the per-fragment walk covers, each with the same depth and varyings,
+        // and every lane (covered or helper) holds its own pixel's values.
+        let bounds = PixelRect { x0: 0, y0: 0, x1: 40, y1: 40 };
+        let (a, mut b, c) = (wv(1.3, 0.7, 0.0), wv(37.2, 5.1, 1.0), wv(6.6, 38.9, 0.25));
+        b.inv_w = 0.4;
+        b.z = 0.9;
+        let tri = Triangle::new([&a, &b, &c], 1, None, true, bounds).unwrap();
+        let mut from_fragments = Vec::new();
+        let mut from_quads = Vec::new();
+        let mut helpers = 0;
+        tri.walk(None, |bx, by, mask| {
+            tri.block_fragments(bx, by, mask, |f| from_fragments.push((f.x, f.y, f.z, f.varyings[0])));
+            tri.block_quads(bx, by, mask, |q| {
+                assert!(q.x % 2 == 0 && q.y % 2 == 0 && q.mask != 0 && q.mask < 16);
+                for lane in 0..4 {
+                    let (x, y) = (q.x + lane % 2, q.y + lane / 2);
+                    let mut v = [0.0; MAX_VARYINGS];
+                    tri.varyings_at(x, y, &mut v);
+                    assert_eq!(q.varyings[lane][0], v[0], "lane {lane} of the quad at {}, {}", q.x, q.y);
+                    if q.mask & (1 << lane) != 0 {
+                        from_quads.push((x, y, q.z[lane], q.varyings[lane][0]));
+                    } else {
+                        helpers += 1;
+                    }
+                }
+            });
+        });
+        from_fragments.sort_by_key(|p| (p.1, p.0));
+        from_quads.sort_by_key(|p| (p.1, p.0));
+        assert!(from_fragments.len() > 300 && helpers > 0);
+        assert_eq!(from_quads, from_fragments);
     }
 
     #[test]
