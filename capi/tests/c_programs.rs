@@ -85,6 +85,11 @@ fn display_lists() {
     build_and_run("display_lists");
 }
 
+#[test]
+fn textures() {
+    build_and_run("textures");
+}
+
 /// A seeded random sequence of calls through the C ABI (see the program), run plainly
 /// and under valgrind's memcheck when it is installed.
 #[test]
