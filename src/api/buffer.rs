@@ -94,7 +94,7 @@ fn access_enum(a: BufferAccess) -> GLenum {
 }
 
 /// Checks `count ≥ 0` and that the slice standing for the C array holds `count`.
-fn checked_count(call: &'static str, n: GLsizei, available: usize) -> GlResult<usize> {
+pub(super) fn checked_count(call: &'static str, n: GLsizei, available: usize) -> GlResult<usize> {
     if n < 0 {
         return Err(GlError::invalid_value(call, format!("n = {n} is negative")));
     }

@@ -15,6 +15,7 @@
 //! the sizes without texels; an image too large for minigl leaves the proxy's level
 //! state zero, as §3.8.11 says, where the real target reports `GL_INVALID_VALUE`.
 
+use super::buffer::checked_count;
 use super::params::Values;
 use super::pixel_rect::{UnpackSource, format_type};
 use super::{Gl, StateValue};
@@ -1954,17 +1955,6 @@ fn compare_enum(f: CompareFunc) -> GLenum {
         CompareFunc::Gequal => gl::GEQUAL,
         CompareFunc::Always => gl::ALWAYS,
     }
-}
-
-/// Checks `n ≥ 0` and that the slice standing for the C array holds `n` names.
-fn checked_count(call: &'static str, n: GLsizei, available: usize) -> GlResult<usize> {
-    if n < 0 {
-        return Err(GlError::invalid_value(call, format!("n = {n} is negative")));
-    }
-    if available < n as usize {
-        return Err(GlError::invalid_value(call, format!("the array holds {available} names, n = {n}")));
-    }
-    Ok(n as usize)
 }
 
 /// `len` copies of `value`, or `None` when memory runs out (no abort).
