@@ -1276,7 +1276,8 @@ fn gen_evaluator(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
             let (order, stride) = (rng.range(-1, 6) as i32, rng.range(-1, 6) as i32);
             let (u1, u2) = (rng.float(), rng.float());
             let points: Vec<f32> = (0..64).map(|_| rng.float()).collect();
-            plan(format!("glMap1f({target:#x}, {u1}, {u2}, {stride}, {order})"), E | V, move |gl, _| {
+            // GL_INVALID_OPERATION while the active texture unit is not 0 (§5.1).
+            plan(format!("glMap1f({target:#x}, {u1}, {u2}, {stride}, {order})"), E | V | O, move |gl, _| {
                 gl.map1f(target, u1, u2, stride, order, &points)
             })
         }
@@ -1284,7 +1285,7 @@ fn gen_evaluator(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
             let o: [i32; 4] = std::array::from_fn(|_| rng.range(-1, 5) as i32);
             let (u1, u2, v1, v2) = (rng.float(), rng.float(), rng.float(), rng.float());
             let points: Vec<f64> = (0..256).map(|_| rng.float() as f64).collect();
-            plan(format!("glMap2d({target:#x}, strides/orders {o:?})"), E | V, move |gl, _| {
+            plan(format!("glMap2d({target:#x}, strides/orders {o:?})"), E | V | O, move |gl, _| {
                 gl.map2d(target, u1 as f64, u2 as f64, o[0], o[1], v1 as f64, v2 as f64, o[2], o[3], &points)
             })
         }
@@ -1332,6 +1333,149 @@ fn gen_evaluator(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
 /// Render modes (GL 2.1 §5.2–§5.3): selection and feedback buffers in the arena (the
 /// last 16 KiB, which no client array reaches at the offsets `pointer` chooses), the
 /// mode changes, the name stack, pass-through markers.
+const TEXTURE_TARGETS: &[GLenum] =
+    &[gl::TEXTURE_1D, gl::TEXTURE_2D, gl::TEXTURE_3D, gl::TEXTURE_CUBE_MAP, gl::PROXY_TEXTURE_2D, gl::FOG];
+const IMAGE_TARGETS: &[GLenum] = &[
+    gl::TEXTURE_2D,
+    gl::PROXY_TEXTURE_2D,
+    gl::TEXTURE_CUBE_MAP_POSITIVE_X,
+    gl::TEXTURE_CUBE_MAP_NEGATIVE_Z,
+    gl::TEXTURE_3D,
+    gl::TEXTURE_1D,
+];
+const INTERNAL_FORMATS: &[GLint] = &[
+    1,
+    4,
+    5,
+    gl::RGBA as GLint,
+    gl::RGB8 as GLint,
+    gl::LUMINANCE_ALPHA as GLint,
+    gl::ALPHA4 as GLint,
+    gl::INTENSITY as GLint,
+    gl::DEPTH_COMPONENT24 as GLint,
+];
+const TEXEL_FORMATS: &[(GLenum, GLenum)] = &[
+    (gl::RGBA, gl::UNSIGNED_BYTE),
+    (gl::RGB, gl::UNSIGNED_SHORT_5_6_5),
+    (gl::BGRA, gl::UNSIGNED_INT_8_8_8_8_REV),
+    (gl::LUMINANCE, gl::FLOAT),
+    (gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT),
+    (gl::STENCIL_INDEX, gl::UNSIGNED_BYTE),
+    (gl::RGBA, gl::BITMAP),
+    (gl::RGBA, gl::UNSIGNED_SHORT_5_6_5),
+    (gl::COLOR_INDEX, gl::UNSIGNED_BYTE),
+];
+
+/// Texture objects, images and parameters (GL 2.1 §3.8): images of random sizes (some
+/// negative or beyond the limits) from client memory the arena holds, or none.
+fn gen_texture(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
+    let size = |rng: &mut Rng| rng.pick(&[-1, 0, 1, 2, 3, 5, 8, 20000]);
+    match rng.below(9) {
+        0 => {
+            let (target, name) = (rng.pick(TEXTURE_TARGETS), rng.below(6) as GLuint);
+            plan(format!("glBindTexture({target:#x}, {name})"), E | O, move |gl, _| {
+                gl.bind_texture(target, name)
+            })
+        }
+        1 => {
+            let name = rng.below(6) as GLuint;
+            plan(format!("glDeleteTextures({name})"), 0, move |gl, _| gl.delete_textures(1, &[name]))
+        }
+        2 | 3 => {
+            let (target, level) = (rng.pick(IMAGE_TARGETS), rng.pick(&[-1, 0, 0, 1, 3, 20]));
+            let internal = rng.pick(INTERNAL_FORMATS);
+            let (w, h, d) = (size(rng), size(rng), size(rng));
+            let border = rng.pick(&[0, 0, 1, 2]);
+            let (format, type_) = rng.pick(TEXEL_FORMATS);
+            let with_data = rng.chance(70);
+            let desc = format!(
+                "glTexImage({target:#x}, {level}, {internal:#x}, {w}x{h}x{d}, {border}, {format:#x}, {type_:#x}, data {with_data})"
+            );
+            plan(desc, E | V | O | M, move |gl, _| {
+                // Enough bytes for any image the limits allow with these sizes (20000 wide
+                // ones are rejected before reading).
+                let data = vec![0x5Au8; 12 * 12 * 12 * 16];
+                let data = with_data.then_some(&data[..]);
+                if target == gl::TEXTURE_3D {
+                    gl.tex_image_3d(target, level, internal, [w, h, d], border, format, type_, data)
+                } else if target == gl::TEXTURE_1D {
+                    gl.tex_image_1d(target, level, internal, w, border, format, type_, data)
+                } else {
+                    gl.tex_image_2d(target, level, internal, w, h, border, format, type_, data)
+                }
+            })
+        }
+        4 => {
+            let (target, level) = (rng.pick(IMAGE_TARGETS), rng.pick(&[-1, 0, 1]));
+            let (x, y, w, h) = (rng.range(-2, 4) as GLint, rng.range(-2, 4) as GLint, size(rng), size(rng));
+            let (format, type_) = rng.pick(TEXEL_FORMATS);
+            let desc =
+                format!("glTexSubImage2D({target:#x}, {level}, {x}, {y}, {w}x{h}, {format:#x}, {type_:#x})");
+            plan(desc, E | V | O, move |gl, _| {
+                let data = vec![0xA5u8; 20 * 20 * 16];
+                gl.tex_sub_image_2d(target, level, x, y, w, h, format, type_, &data)
+            })
+        }
+        5 => {
+            let (target, level) = (rng.pick(IMAGE_TARGETS), rng.pick(&[-1, 0, 1]));
+            let internal = rng.pick(INTERNAL_FORMATS) as GLenum;
+            let (x, y, w, h) =
+                (rng.range(-40, 40) as GLint, rng.range(-40, 40) as GLint, size(rng), size(rng));
+            let desc = format!("glCopyTexImage2D({target:#x}, {level}, {internal:#x}, {x}, {y}, {w}x{h})");
+            plan(desc, E | V | O | M, move |gl, _| {
+                gl.copy_tex_image_2d(target, level, internal, x, y, w, h, 0)
+            })
+        }
+        6 => {
+            let target = rng.pick(TEXTURE_TARGETS);
+            let pname = rng.pick(&[
+                gl::TEXTURE_MIN_FILTER,
+                gl::TEXTURE_WRAP_R,
+                gl::TEXTURE_BORDER_COLOR,
+                gl::TEXTURE_BASE_LEVEL,
+                gl::GENERATE_MIPMAP,
+                gl::TEXTURE_COMPARE_FUNC,
+                gl::FOG_MODE,
+            ]);
+            let value =
+                rng.pick(&[-1, 0, 1, gl::LINEAR as GLint, gl::CLAMP_TO_BORDER as GLint, gl::LEQUAL as GLint]);
+            let desc = format!("glTexParameteriv({target:#x}, {pname:#x}, {value})");
+            plan(desc, E | V | O, move |gl, _| gl.tex_parameteriv(target, pname, &[value; 4]))
+        }
+        7 => {
+            let (target, pname) = rng.pick(&[
+                (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE),
+                (gl::TEXTURE_ENV, gl::COMBINE_RGB),
+                (gl::TEXTURE_ENV, gl::SOURCE2_ALPHA),
+                (gl::TEXTURE_ENV, gl::RGB_SCALE),
+                (gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS),
+                (gl::TEXTURE_2D, gl::TEXTURE_ENV_MODE),
+            ]);
+            let value =
+                rng.pick(&[0.0, 2.0, 3.0, gl::MODULATE as f32, gl::DOT3_RGBA as f32, gl::CONSTANT as f32]);
+            let desc = format!("glTexEnvf({target:#x}, {pname:#x}, {value})");
+            plan(desc, E | V, move |gl, _| gl.tex_envf(target, pname, value))
+        }
+        _ => {
+            let target = rng.pick(TEXTURE_TARGETS);
+            let level = rng.pick(&[-1, 0, 1, 2]);
+            match rng.below(3) {
+                0 => plan(format!("glGenerateMipmap({target:#x})"), E | O, move |gl, _| {
+                    gl.generate_mipmap(target)
+                }),
+                1 => {
+                    let unit = gl::TEXTURE0 + rng.below(10) as GLenum;
+                    plan(format!("glActiveTexture({unit:#x})"), E, move |gl, _| gl.active_texture(unit))
+                }
+                _ => plan(format!("glGetTexImage({target:#x}, {level})"), E | V | O, move |gl, _| {
+                    let mut out = vec![0u8; 1 << 16];
+                    gl.get_tex_image(target, level, gl::RGBA, gl::UNSIGNED_BYTE, &mut out)
+                }),
+            }
+        }
+    }
+}
+
 fn gen_render_mode(rng: &mut Rng, env: &mut Env, _: &mut Gl) -> Planned {
     let at = env.arena_ptr(ARENA_WORDS * 8 - 16384);
     match rng.below(6) {
@@ -1461,6 +1605,7 @@ const GENERATORS: &[(u32, Generator)] = &[
     (3, gen_misc),
     (3, gen_evaluator),
     (2, gen_render_mode),
+    (3, gen_texture),
     (4, gen_lists),
 ];
 

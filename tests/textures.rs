@@ -869,3 +869,39 @@ fn mipmaps_are_box_filtered_down_to_one_texel() {
         })
         .unwrap();
 }
+
+#[test]
+fn mipmaps_of_bordered_and_empty_images() {
+    // Found by the random calls: a bordered 1D image has no border in y, and an empty
+    // image has no smaller levels (both once panicked).
+    context()
+        .with(|gl| {
+            gl.bind_texture(gl::TEXTURE_1D, 1);
+            let texels: Vec<u8> = (0..6u8).flat_map(|i| [i * 40, 0, 0, 255]).collect();
+            gl.tex_image_1d(
+                gl::TEXTURE_1D,
+                0,
+                gl::RGBA as i32,
+                6,
+                1,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                Some(&texels),
+            );
+            gl.generate_mipmap(gl::TEXTURE_1D);
+            assert_eq!(error(gl), gl::NO_ERROR);
+            // The inner 4 texels (40, 80, 120, 160) average in pairs.
+            assert_eq!(level_param(gl, gl::TEXTURE_1D, 1, gl::TEXTURE_WIDTH), 2);
+            let mut level1 = [0u8; 8];
+            gl.get_tex_image(gl::TEXTURE_1D, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut level1);
+            assert_eq!([level1[0], level1[4]], [60, 140]);
+            gl.bind_texture(gl::TEXTURE_2D, 2);
+            gl.tex_parameteri(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+            gl.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 0, 5, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+            gl.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 3, 0, 0);
+            gl.generate_mipmap(gl::TEXTURE_2D);
+            assert_eq!(error(gl), gl::NO_ERROR);
+            assert_eq!(level_param(gl, gl::TEXTURE_2D, 1, gl::TEXTURE_WIDTH), 0);
+        })
+        .unwrap();
+}

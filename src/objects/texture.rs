@@ -113,6 +113,20 @@ pub struct Level {
 }
 
 impl Level {
+    /// The border in each dimension: the level's border in the dimensions its target
+    /// has, none in the others. (A dimension the target lacks has size 1, which no
+    /// bordered size is: with a border, sizes are at least 2.)
+    pub fn borders(&self) -> [usize; 3] {
+        let b = self.border;
+        [self.width, self.height, self.depth].map(|s| if s >= 2 * b && s > 1 { b } else { 0 })
+    }
+
+    /// The sizes without the border.
+    pub fn inner_size(&self) -> [usize; 3] {
+        let b = self.borders();
+        [self.width - 2 * b[0], self.height - 2 * b[1], self.depth - 2 * b[2]]
+    }
+
     /// The index of texel (i, j, k), counted from the corner of the border.
     #[inline]
     pub fn index(&self, i: usize, j: usize, k: usize) -> usize {
@@ -254,9 +268,11 @@ impl TextureData {
     /// a base image, or when memory runs out (the levels stay as they were).
     pub fn generate_mipmaps(&mut self, face: usize, base: usize) {
         let Some(top) = self.level(face, base).cloned() else { return };
-        let b = top.border;
-        let mut size =
-            [top.width - 2 * b, top.height - 2 * b, top.depth - if top.depth > 1 { 2 * b } else { 0 }];
+        let mut size = top.inner_size();
+        // An empty image has no smaller levels.
+        if size.contains(&0) {
+            return;
+        }
         // The inner image of the base level, without its border.
         let mut current = inner_texels(&top);
         let mut level = base;
@@ -285,10 +301,10 @@ impl TextureData {
 
 /// A level's texels without the border.
 fn inner_texels(level: &Level) -> Texels {
-    let b = level.border;
-    let bz = if level.depth > 1 { b } else { 0 };
-    let (w, h, d) = (level.width - 2 * b, level.height - 2 * b, level.depth - 2 * bz);
-    let indices = (0..d).flat_map(|k| (0..h).flat_map(move |j| (0..w).map(move |i| (i + b, j + b, k + bz))));
+    let [w, h, d] = level.inner_size();
+    let [bx, by, bz] = level.borders();
+    let indices =
+        (0..d).flat_map(|k| (0..h).flat_map(move |j| (0..w).map(move |i| (i + bx, j + by, k + bz))));
     match &level.texels {
         Texels::Color(t) => Texels::Color(indices.map(|(i, j, k)| t[level.index(i, j, k)]).collect()),
         Texels::Depth(t) => Texels::Depth(indices.map(|(i, j, k)| t[level.index(i, j, k)]).collect()),
