@@ -123,7 +123,7 @@ static void pixel_store(void) {
 }
 
 static void one_call(void) {
-    switch (below(30)) {
+    switch (below(34)) {
     case 0: glEnable(PICK(caps)); break;
     case 1: glDisable(PICK(caps)); break;
     case 2: glBlendFunc(PICK(factors), PICK(factors)); break;
@@ -252,6 +252,44 @@ static void one_call(void) {
         case 1: glColorPointer(size, PICK(array_types), stride, pointer); break;
         default: glNormalPointer(PICK(array_types), stride, pointer); break;
         }
+        break;
+    }
+    case 30: {
+        /* Textures: 2D images of up to 66 x 66 from `scratch` (the pixel commands' bound)
+         * or NULL, sub-images, read-backs into `scratch`, copies, parameters. */
+        static const GLenum targets[] = {GL_TEXTURE_2D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_3D};
+        static const GLenum internal[] = {GL_RGBA, GL_RGB8, GL_LUMINANCE, 4, 7, GL_DEPTH_COMPONENT};
+        int w = below(70) - 3, h = below(70) - 3;
+        glTexImage2D(PICK(targets), below(4) - 1, (GLint)PICK(internal), w, h, below(3), PICK(formats), PICK(types),
+                     below(4) ? (void *)scratch : NULL);
+        break;
+    }
+    case 31: {
+        int w = below(70) - 3, h = below(70) - 3;
+        glTexSubImage2D(GL_TEXTURE_2D, below(3) - 1, below(8) - 2, below(8) - 2, w, h, PICK(formats), PICK(types),
+                        below(12) ? (void *)scratch : NULL);
+        break;
+    }
+    case 32: {
+        static const GLenum targets[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_FOG};
+        switch (below(4)) {
+        case 0: glBindTexture(PICK(targets), below(5)); break;
+        case 1: glGetTexImage(GL_TEXTURE_2D, below(3) - 1, PICK(formats), PICK(types), below(12) ? (void *)scratch : NULL); break;
+        case 2: glCopyTexImage2D(GL_TEXTURE_2D, below(3) - 1, GL_RGBA, any_int() % 40, any_int() % 40, below(70) - 3, below(70) - 3, 0); break;
+        default: {
+            GLuint name = below(5);
+            glDeleteTextures(below(8) ? 1 : -1, &name);
+        }
+        }
+        break;
+    }
+    case 33: {
+        static const GLenum pnames[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_BORDER_COLOR, GL_GENERATE_MIPMAP, GL_TEXTURE_MAX_LEVEL};
+        GLint values[4] = {any_int(), GL_LINEAR, GL_CLAMP_TO_EDGE, 1};
+        GLint level_width = 0;
+        glTexParameteriv(GL_TEXTURE_2D, PICK(pnames), below(12) ? values : NULL);
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, below(3) - 1, GL_TEXTURE_WIDTH, below(12) ? &level_width : NULL);
+        if (below(4) == 0) glGenerateMipmap(GL_TEXTURE_2D);
         break;
     }
     case 27: glDrawArrays(PICK(modes), below(VERTICES / 2), below(VERTICES / 2) - 2); break;
