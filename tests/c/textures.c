@@ -5,8 +5,9 @@
  * undefined, no dereference) and from a pixel unpack buffer offset; glTexSubImage2D;
  * glGetTexImage into client memory and into a pixel pack buffer; the vector forms of
  * glTexParameter and glTexEnv and their getters; glCopyTexImage2D from the caller's
- * buffer; glGenerateMipmap; and what the C API must survive: NULL output pointers
- * (GL_INVALID_VALUE, never a dereference), a NULL sub-image (GL_INVALID_VALUE).
+ * buffer; glGenerateMipmap; the EXT and ARB aliases; and what the C API must
+ * survive: NULL output pointers (GL_INVALID_VALUE, never a dereference), a NULL
+ * sub-image (GL_INVALID_VALUE).
  */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -104,6 +105,15 @@ int main(void) {
     GLubyte tiny[4] = {0, 0, 0, 0};
     glGetTexImage(GL_TEXTURE_2D, 2, GL_RGBA, GL_UNSIGNED_BYTE, tiny);
     CHECK(tiny[0] == 0 && tiny[2] == 255 && tiny[3] == 255, "1x1 level %d %d %d %d", tiny[0], tiny[1], tiny[2], tiny[3]);
+
+    /* The EXT_texture_object and ARB_multitexture names are the same commands. */
+    glActiveTextureARB(GL_TEXTURE2);
+    glBindTextureEXT(GL_TEXTURE_2D, names[0]);
+    GLint active = 0, bound = 0;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    CHECK(active == GL_TEXTURE2 && bound == (GLint)names[0] && glIsTextureEXT(names[0]), "aliases");
+    glActiveTexture(GL_TEXTURE0);
 
     glDeleteTextures(2, names);
     CHECK(!glIsTexture(names[0]), "deleted");
