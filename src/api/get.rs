@@ -154,8 +154,18 @@ fn pixel_store_value(m: &PixelStoreModes, param: PixelStoreParam) -> StateValue 
 pub const VERSION_STRING: &str = concat!("1.5 minigl ", env!("CARGO_PKG_VERSION"), "\0");
 const VENDOR_STRING: &str = "minigl\0";
 const RENDERER_STRING: &str = "minigl software rasterizer\0";
-/// Extensions beyond the core version, space separated.
-const EXTENSIONS_STRING: &str = "\0";
+/// Extensions beyond (or folded into) the core version, space separated: only those
+/// whose commands and state are all in and work, as Mesa lists them. The texture
+/// extensions (`GL_ARB_multitexture`, `GL_EXT_texture_object`, …) wait for texture
+/// sampling, though their entry points exist.
+const EXTENSIONS_STRING: &str = concat!(
+    "GL_ARB_pixel_buffer_object GL_ARB_point_parameters GL_ARB_transpose_matrix ",
+    "GL_ARB_vertex_array_object GL_ARB_vertex_buffer_object GL_ARB_window_pos ",
+    "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate ",
+    "GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_fog_coord ",
+    "GL_EXT_multi_draw_arrays GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_secondary_color ",
+    "GL_EXT_stencil_wrap\0"
+);
 
 impl Gl {
     pub fn get_error(&mut self) -> GLenum {
