@@ -675,10 +675,7 @@ impl Gl {
         pixels: *const c_void,
     ) {
         let call = ["glTexImage1D", "glTexImage2D", "glTexImage3D"][dims.clamp(1, 3) - 1];
-        let source = match self.raw_source(call, dims, size, format, type_, pixels) {
-            Ok(source) => source,
-            Err(e) => return self.errors.record(e),
-        };
+        let source = self.raw_source(call, dims, size, format, type_, pixels);
         self.tex_image_from(dims, target, level, internal_format, size, border, format, type_, source)
     }
 
@@ -692,23 +689,17 @@ impl Gl {
         format: GLenum,
         type_: GLenum,
         pixels: *const c_void,
-    ) -> GlResult<Option<UnpackSource<'a>>> {
+    ) -> Option<UnpackSource<'a>> {
         if self.state.buffers.pixel_unpack.is_some() {
-            return Ok(Some(UnpackSource::Buffer(pixels as usize)));
+            return Some(UnpackSource::Buffer(pixels as usize));
         }
         if pixels.is_null() {
-            return Ok(None);
+            return None;
         }
-        // An invalid format or size is reported by the command itself; here it reads
-        // nothing.
-        let Ok(ft) = format_type(call, format, type_) else { return Ok(Some(UnpackSource::Client(&[]))) };
-        let mut sizes = [1usize; 3];
-        for (s, out) in size.iter().zip(&mut sizes).take(dims) {
-            *out = (*s).max(0) as usize;
-        }
-        let (_, _, extent) = Self::image_layout(call, ft, sizes, &self.state.pixel_store.unpack)?;
+        // An invalid format, size or layout reads nothing here; the command reports it.
+        let extent = self.image_extent(call, dims, size, format, type_);
         // SAFETY: the caller's contract; `extent ≤ isize::MAX` (image_layout).
-        Ok(Some(UnpackSource::Client(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), extent) })))
+        Some(UnpackSource::Client(unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), extent) }))
     }
 
     /// `glTexSubImage1D/2D/3D` (§3.8.2) from `source`: replaces the texels of
@@ -838,11 +829,9 @@ impl Gl {
     ) {
         let call = ["glTexSubImage1D", "glTexSubImage2D", "glTexSubImage3D"][dims.clamp(1, 3) - 1];
         match self.raw_source(call, dims, size, format, type_, pixels) {
-            Ok(Some(source)) => {
-                self.tex_sub_image_from(dims, target, level, offset, size, format, type_, source)
-            }
+            Some(source) => self.tex_sub_image_from(dims, target, level, offset, size, format, type_, source),
             // Null client memory: an error unless nothing is read (checked by the command).
-            Ok(None) => {
+            None => {
                 let empty = size.iter().take(dims).any(|&s| s == 0);
                 if empty {
                     self.tex_sub_image_from(
@@ -859,7 +848,6 @@ impl Gl {
                     self.errors.record(GlError::invalid_value(call, "pixels is a null pointer"))
                 }
             }
-            Err(e) => self.errors.record(e),
         }
     }
 

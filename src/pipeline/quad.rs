@@ -169,7 +169,9 @@ const PERSPECTIVE: u8 = 2;
 /// Every state: the block's 2×2 quads, each covered lane through the per-fragment
 /// operations of `fragment`.
 fn general_block(t: &mut RenderTarget, s: &FragmentState, tri: &Triangle, bx: usize, by: usize, mask: u64) {
-    tri.block_quads(bx, by, mask, |q| fragment::process_quad(t, s, q));
+    // The fixed-function colour takes no differences across a quad: no helper lanes
+    // (texturing will ask for them).
+    tri.block_quads(bx, by, mask, false, |q| fragment::process_quad(t, s, q));
 }
 
 /// A plane over a block, in parts: [`Plane::row`] for each of the block's eight rows

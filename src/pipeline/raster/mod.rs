@@ -36,10 +36,11 @@ pub struct Fragment {
 }
 
 /// A 2×2 quad of fragments, the fragment core's unit: lane l is window pixel
-/// (x + l % 2, y + l / 2), (x, y) even. Every lane holds its pixel's depth and varyings,
-/// covered or not: the uncovered ("helper") lanes give the differences across the quad
-/// that texture level-of-detail and derivatives are computed from. Bit l of `mask` is
-/// set when lane l is covered (and is to be shaded and written).
+/// (x + l % 2, y + l / 2), (x, y) even. Covered lanes hold their pixel's depth and
+/// varyings; the uncovered ("helper") lanes hold theirs when the draw asks for them
+/// (`Triangle::block_quads`), for the differences across the quad that texture
+/// level-of-detail and derivatives are computed from. Bit l of `mask` is set when lane
+/// l is covered (and is to be shaded and written).
 #[derive(Debug, Clone, Copy)]
 pub struct Quad {
     pub x: usize,

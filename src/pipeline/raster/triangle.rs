@@ -566,10 +566,11 @@ impl Triangle {
     }
 
     /// The covered pixels of the block at (bx, by) (mask bit `8·ly + lx`) as the 2×2
-    /// quads that hold any of them, helper lanes included (`raster::Quad`), the block's
-    /// lower quad row first. Each pixel's depth and varyings are those
-    /// [`Triangle::block_fragments`] gives it.
-    pub fn block_quads(&self, bx: usize, by: usize, mask: u64, mut emit: impl FnMut(&Quad)) {
+    /// quads that hold any of them (`raster::Quad`), the block's lower quad row first.
+    /// Each pixel's depth and varyings are those [`Triangle::block_fragments`] gives
+    /// it; the helper lanes get theirs only with `helpers` (a draw that takes
+    /// differences across the quad), else they hold stale values.
+    pub fn block_quads(&self, bx: usize, by: usize, mask: u64, helpers: bool, mut emit: impl FnMut(&Quad)) {
         let mut q = Quad {
             x: 0,
             y: 0,
@@ -590,7 +591,7 @@ impl Triangle {
                     continue;
                 }
                 (q.x, q.y, q.mask) = (bx + 2 * qx, by + 2 * qy, lanes as u8);
-                for lane in 0..4 {
+                for lane in (0..4).filter(|l| helpers || lanes & (1 << l) != 0) {
                     let (x, y) = (q.x + lane % 2, q.y + lane / 2);
                     let (fx, fy) = self.offsets(x, y);
                     q.z[lane] = self.z.at(fx, fy);
@@ -859,7 +860,7 @@ mod tests {
         let mut helpers = 0;
         tri.walk(None, |bx, by, mask| {
             tri.block_fragments(bx, by, mask, |f| from_fragments.push((f.x, f.y, f.z, f.varyings[0])));
-            tri.block_quads(bx, by, mask, |q| {
+            tri.block_quads(bx, by, mask, true, |q| {
                 assert!(q.x % 2 == 0 && q.y % 2 == 0 && q.mask != 0 && q.mask < 16);
                 for lane in 0..4 {
                     let (x, y) = (q.x + lane % 2, q.y + lane / 2);
