@@ -79,12 +79,16 @@ impl Gl {
         } else {
             slot::FOG + 1
         };
+        // The coordinates of units up to the last one that samples.
+        let texturing = self.texturing();
+        let texture_units_used = texturing.as_ref().and_then(|t| t.units.last()).map_or(0, |u| u.unit + 1);
+        let varying_count = varying_count.max(slot::TEXCOORD0 + 4 * texture_units_used);
         DrawState {
             mode,
             vertex: FixedFunctionVertex {
                 modelview_projection: projection * modelview,
                 texture_matrices: std::array::from_fn(|u| *s.matrices.texture[u].top()),
-                texture_units_used: 0,
+                texture_units_used,
                 normal_matrix: transform::normal_matrix(modelview),
                 normal_scaling,
                 point_attenuation: self.point_attenuation(modelview),
@@ -108,7 +112,8 @@ impl Gl {
             fragment: FragmentState::new(s.color.color_mask, front, back)
                 .with_ops(self.fragment_ops())
                 .with_coloring(self.color_sum_applies(), self.fog_stage())
-                .with_phong(phong),
+                .with_phong(phong)
+                .with_texturing(texturing),
             polygon: self.polygon_setup(),
             line: self.line_style(),
             point: self.point_style(),

@@ -27,13 +27,15 @@ use crate::objects::texture::{
     BaseFormat, CompareFunc, DepthMode, Filter, Level, Texels, Texture, TextureData, TextureTarget, Wrap,
 };
 use crate::pipeline::fragment::to_unorm8;
+use crate::pipeline::sampler::Sampler;
+use crate::pipeline::texenv::{Env, Texturing, UnitStage};
 use crate::pixel::pack::{Image, PackSource, PackTransfer, Packer};
 use crate::pixel::transfer::{ColorTransfer, IndexToRgba};
 use crate::pixel::unpack::Unpacker;
 use crate::pixel::{PixelFormat, PixelFormatType, PixelLayout, PixelType};
 use crate::state::PixelStoreModes;
 use crate::state::attrib::SavedTextures;
-use crate::state::enable::MAX_TEXTURE_UNITS;
+use crate::state::enable::{MAX_TEXTURE_UNITS, UnitCap};
 use crate::state::texture::{CombineFunc, CombineOperand, CombineSource, EnvMode, TextureUnit};
 use crate::types::*;
 use std::ffi::c_void;
@@ -43,13 +45,19 @@ use std::sync::Arc;
 pub const MAX_TEXTURE_SIZE: usize = 16384;
 /// `GL_MAX_3D_TEXTURE_SIZE` (llvmpipe's: 2^11).
 pub const MAX_3D_TEXTURE_SIZE: usize = 2048;
-/// `GL_MAX_TEXTURE_LOD_BIAS` (Mesa's).
-pub const MAX_TEXTURE_LOD_BIAS: f32 = 16.0;
+/// `GL_MAX_TEXTURE_LOD_BIAS` (Mesa's), which the sampler clamps the biases to.
+pub use crate::pipeline::sampler::MAX_TEXTURE_LOD_BIAS;
 /// `GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT` (llvmpipe's).
 pub const MAX_ANISOTROPY: f32 = 16.0;
 /// `GL_TEXTURE_MAX_ANISOTROPY_EXT` and its limit (EXT_texture_filter_anisotropic).
 pub const TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84FE;
 pub const MAX_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84FF;
+
+/// The unit enable bits of the four texture targets.
+const TARGET_BITS: u8 = 1 << UnitCap::Texture1D as u8
+    | 1 << UnitCap::Texture2D as u8
+    | 1 << UnitCap::Texture3D as u8
+    | 1 << UnitCap::TextureCubeMap as u8;
 
 fn bind_target(target: GLenum) -> Option<TextureTarget> {
     Some(match target {
@@ -145,6 +153,35 @@ struct ImageSpec {
 }
 
 impl Gl {
+    /// The texturing of a draw (GL 2.1 §3.8.15): per unit, the target of highest
+    /// priority that is enabled (cube map, 3D, 2D, 1D) and its texture as a sampler,
+    /// with the unit's environment; a unit whose texture is not complete is left out
+    /// (disabled, §3.8.10). `None` when no unit is left.
+    pub(crate) fn texturing(&self) -> Option<Arc<Texturing>> {
+        const PRIORITY: [(UnitCap, TextureTarget); 4] = [
+            (UnitCap::TextureCubeMap, TextureTarget::CubeMap),
+            (UnitCap::Texture3D, TextureTarget::D3),
+            (UnitCap::Texture2D, TextureTarget::D2),
+            (UnitCap::Texture1D, TextureTarget::D1),
+        ];
+        if self.state.enables.units.iter().all(|&bits| bits & TARGET_BITS == 0) {
+            return None;
+        }
+        let mut units = Vec::new();
+        for (unit, state) in self.state.textures.units.iter().enumerate() {
+            let Some(&(_, target)) = PRIORITY.iter().find(|(cap, _)| self.state.enables.get_unit(unit, *cap))
+            else {
+                continue;
+            };
+            let texture = &state.bound[target as usize];
+            let Some(sampler) = Sampler::new(target, &lock(&texture.data), state.env.lod_bias) else {
+                continue;
+            };
+            units.push(UnitStage { unit, env: Env::new(&state.env, sampler.base_format), sampler });
+        }
+        (!units.is_empty()).then(|| Arc::new(Texturing { units }))
+    }
+
     /// The object bound to `target` on the active unit.
     fn bound_texture(&self, target: TextureTarget) -> Arc<Texture> {
         self.state.textures.units[self.state.active_texture].bound[target as usize].clone()
@@ -746,10 +783,9 @@ impl Gl {
                 ));
             }
             let texture = self.bound_texture(at.target);
-            let mut data = lock(&texture.data);
-            let image = data.faces[at.face]
-                .get_mut(level as usize)
-                .and_then(Option::as_mut)
+            let data = lock(&texture.data);
+            let image = data
+                .level(at.face, level as usize)
                 .ok_or_else(|| GlError::invalid_operation(call, format!("level {level} has no image")))?;
             let full = [image.width, image.height, image.depth];
             let b = image.border as i64;
@@ -786,7 +822,7 @@ impl Gl {
                 }
             })?;
             let mut data = lock(&texture.data);
-            let Some(image) = data.faces[at.face].get_mut(level as usize).and_then(Option::as_mut) else {
+            let Some(image) = data.level_mut(at.face, level as usize) else {
                 return Ok(());
             };
             for k in 0..sizes[2] {
@@ -1114,7 +1150,7 @@ impl Gl {
             let h = if dims == 1 { 1 } else { height as i64 };
             let block = self.framebuffer_texels(call, base, [x as i64, y as i64, width as i64, h])?;
             let mut data = lock(&texture.data);
-            let Some(image) = data.faces[at.face].get_mut(level as usize).and_then(Option::as_mut) else {
+            let Some(image) = data.level_mut(at.face, level as usize) else {
                 return Ok(());
             };
             let w = width as usize;

@@ -15,7 +15,7 @@
 //! precision, as Mesa's `Z24`/`Z32F` choices). A sampler reads a level as it stands,
 //! picked once per draw, so the storage is plain arrays with no per-texel format switch.
 
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 /// What a texture object is bound to (fixed at its first bind, §3.8.12).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -222,7 +222,9 @@ impl Default for TextureParams {
 pub struct TextureData {
     pub params: TextureParams,
     /// Per face, per level (index = level number), the image if one was specified.
-    pub faces: Vec<Vec<Option<Level>>>,
+    /// Shared: a draw samples the images it was issued with (`pipeline::sampler` holds
+    /// them), and a change to an image a queued draw still holds copies it first.
+    pub faces: Vec<Vec<Option<Arc<Level>>>>,
 }
 
 impl TextureData {
@@ -233,7 +235,18 @@ impl TextureData {
 
     /// The image of `face` at `level`, if specified.
     pub fn level(&self, face: usize, level: usize) -> Option<&Level> {
+        self.faces.get(face)?.get(level)?.as_deref()
+    }
+
+    /// The shared image of `face` at `level`, if specified (what a draw keeps).
+    pub fn shared_level(&self, face: usize, level: usize) -> Option<&Arc<Level>> {
         self.faces.get(face)?.get(level)?.as_ref()
+    }
+
+    /// The image of `face` at `level` for changing, copied first if a draw still
+    /// samples it.
+    pub fn level_mut(&mut self, face: usize, level: usize) -> Option<&mut Level> {
+        self.faces.get_mut(face)?.get_mut(level)?.as_mut().map(Arc::make_mut)
     }
 
     /// Sets (or, with `None`, clears) the image of `face` at `level`.
@@ -245,7 +258,7 @@ impl TextureData {
             }
             levels.resize(level + 1, None);
         }
-        levels[level] = image;
+        levels[level] = image.map(Arc::new);
         while levels.last().is_some_and(Option::is_none) {
             levels.pop();
         }

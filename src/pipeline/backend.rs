@@ -24,7 +24,7 @@
 //! long after the GL state that made it has changed.
 
 use super::clear::PixelRect;
-use super::fragment::{self, FragmentState};
+use super::fragment::{self, FragmentState, TexDerivatives};
 use super::framebuffer::RenderTarget;
 use super::quad::Kernel;
 use super::raster::triangle::{Triangle, TriangleVertex};
@@ -181,6 +181,32 @@ pub fn point_fragments(
     raster::point::rasterize_styled(v, &state.point, bounds, |f| faced(front, f, &mut emit));
 }
 
+/// Rasterizes a segment into `target` (see [`line_fragments`]), each fragment through
+/// the fragment stage with the segment's texture-coordinate derivatives.
+#[allow(clippy::too_many_arguments)]
+pub fn line(
+    state: &RasterState,
+    a: &WindowVertex,
+    b: &WindowVertex,
+    flat: Option<&FlatColors>,
+    counter: &mut StippleCounter,
+    front: bool,
+    bounds: PixelRect,
+    target: &mut RenderTarget,
+) {
+    let derivatives = state.fragment.line_derivatives(a, b);
+    line_fragments(state, a, b, flat, counter, front, bounds, |f| {
+        fragment::process(target, &state.fragment, f, &derivatives)
+    });
+}
+
+/// Rasterizes a point into `target`: its texture coordinates are the same over it, so
+/// their derivatives are 0.
+pub fn point(state: &RasterState, v: &WindowVertex, front: bool, bounds: PixelRect, target: &mut RenderTarget) {
+    let derivatives = TexDerivatives::default();
+    point_fragments(state, v, front, bounds, |f| fragment::process(target, &state.fragment, f, &derivatives));
+}
+
 /// The reference back end: every primitive is rasterized as it arrives.
 pub struct Immediate<'a> {
     target: RenderTarget<'a>,
@@ -208,14 +234,10 @@ impl PrimitiveSink for Immediate<'_> {
         counter: &mut StippleCounter,
         front: bool,
     ) {
-        let (fb, state) = (&mut self.target, self.state);
-        line_fragments(state, a, b, flat, counter, front, state.bounds, |f| {
-            fragment::process(fb, &state.fragment, f)
-        });
+        line(self.state, a, b, flat, counter, front, self.state.bounds, &mut self.target);
     }
 
     fn point(&mut self, v: &WindowVertex, front: bool) {
-        let (fb, state) = (&mut self.target, self.state);
-        point_fragments(state, v, front, state.bounds, |f| fragment::process(fb, &state.fragment, f));
+        point(self.state, v, front, self.state.bounds, &mut self.target);
     }
 }

@@ -33,7 +33,6 @@
 
 use super::backend::{self, FLAT_VARYINGS, FlatColors, PrimitiveSink, RasterState, intersect};
 use super::clear::PixelRect;
-use super::fragment;
 use super::framebuffer::{Framebuffer, RenderTarget};
 use super::raster::line::StippleCounter;
 use super::raster::point::{PointStyle, width_of};
@@ -232,7 +231,6 @@ impl Bins {
         let data = &self.vertex_data[p.first_vertex as usize..];
         let vertex = |i: usize| unpack_vertex(&data[i * stride..(i + 1) * stride]);
         let flat = (p.flat != NO_FLAT).then(|| &self.flats[p.flat as usize]);
-        let process = |f: &_| fragment::process(fb, &state.fragment, f);
         match p.shape {
             Shape::Triangle => {
                 let packed = |i: usize| PackedVertex(&data[i * stride..(i + 1) * stride]);
@@ -248,9 +246,9 @@ impl Bins {
             }
             Shape::Line { mut counter } => {
                 let (a, b) = (vertex(0), vertex(1));
-                backend::line_fragments(state, &a, &b, flat, &mut counter, p.front, bounds, process)
+                backend::line(state, &a, &b, flat, &mut counter, p.front, bounds, fb)
             }
-            Shape::Point => backend::point_fragments(state, &vertex(0), p.front, bounds, process),
+            Shape::Point => backend::point(state, &vertex(0), p.front, bounds, fb),
         }
     }
 }

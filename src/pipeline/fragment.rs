@@ -19,13 +19,23 @@
 //! Both stages are decided once per draw into [`FragmentState`]: `color_sum` a bool,
 //! `fog` an `Option` whose `None` costs one branch per fragment and no libm call.
 //!
+//! Before both, texturing (§3.8.13–§3.8.15): each enabled unit with a complete texture
+//! samples its texture (`sampler`) at the fragment's coordinates and combines the
+//! value with the colour so far through its environment (`texenv`). A quad's lanes
+//! sample with one λ, from the differences of its coordinates across the quad (as
+//! llvmpipe does); fragments shaded one at a time (lines, points) take the derivatives
+//! their primitive gives them ([`TexDerivatives`]).
+//!
 //! Scissor and pixel ownership are already honoured by the rasterizers' bounds.
 
 use super::fragment_ops::FragmentOps;
 use super::framebuffer::{ColorRows, RenderTarget, Rgba8};
 use super::phong::PhongShading;
 use super::raster::{Fragment, Quad};
+use super::texenv::Texturing;
 use super::vertex::{Varyings, slot};
+use super::viewport::WindowVertex;
+use crate::state::enable::MAX_TEXTURE_UNITS;
 use std::sync::Arc;
 
 /// Per-draw fragment state, resolved once.
@@ -44,6 +54,8 @@ pub struct FragmentState {
     /// Phong shading (`MGL_PHONG` with lighting on): the colours are lit here, per
     /// fragment, before the colour sum (`phong.rs`).
     pub phong: Option<Arc<PhongShading>>,
+    /// The enabled texture units (GL 2.1 §3.8.15), `None` when none is.
+    pub texturing: Option<Arc<Texturing>>,
 }
 
 /// The fog factor f as a function of the fog distance c, decided per draw (GL 2.1
@@ -119,6 +131,7 @@ impl FragmentState {
             color_sum: false,
             fog: None,
             phong: None,
+            texturing: None,
         }
     }
 
@@ -130,6 +143,36 @@ impl FragmentState {
     /// The same state with this colour sum and fog (GL 2.1 §3.9–§3.10).
     pub fn with_coloring(self, color_sum: bool, fog: Option<Fog>) -> Self {
         FragmentState { color_sum, fog, ..self }
+    }
+
+    /// The same state texturing its fragments with `texturing`.
+    pub fn with_texturing(self, texturing: Option<Arc<Texturing>>) -> Self {
+        FragmentState { texturing, ..self }
+    }
+
+    /// The texture-coordinate derivatives of a segment from `a` to `b`: each unit's
+    /// change of projected coordinates per pixel along the major axis (the other
+    /// axis's are 0, as in llvmpipe's line set-up).
+    pub fn line_derivatives(&self, a: &WindowVertex, b: &WindowVertex) -> TexDerivatives {
+        let mut d = TexDerivatives::default();
+        let Some(tex) = &self.texturing else { return d };
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        let length = dx.abs().max(dy.abs());
+        if !(length > 0.0) {
+            return d;
+        }
+        for stage in &tex.units {
+            let at = slot::TEXCOORD0 + 4 * stage.unit;
+            let coords = |v: &WindowVertex| stage.sampler.project(lane_coords(&v.varyings, at));
+            let (ca, cb) = (coords(a), coords(b));
+            let step: [f32; 3] = std::array::from_fn(|k| (cb[k] - ca[k]) / length);
+            if dx.abs() >= dy.abs() {
+                d.ddx[stage.unit] = step;
+            } else {
+                d.ddy[stage.unit] = step;
+            }
+        }
+        d
     }
 
     /// The same state lighting its fragments with `phong`.
@@ -157,12 +200,25 @@ pub fn to_unorm8(c: f32) -> u8 {
     (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
 }
 
-/// The fixed-function fragment colour (no texturing yet): the interpolated primary
-/// colour, or under Phong shading the colours lit here; then colour sum (GL 2.1 §3.9)
-/// and fog (§3.10) as the draw enabled them.
+/// Each unit's projected texture coordinates' derivatives along x and y, for fragments
+/// shaded one at a time (a quad takes its own from its lanes).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct TexDerivatives {
+    pub ddx: [[f32; 3]; MAX_TEXTURE_UNITS],
+    pub ddy: [[f32; 3]; MAX_TEXTURE_UNITS],
+}
+
+/// Texture coordinates (s, t, r, q) at `at` of `v`.
 #[inline]
-fn shade(state: &FragmentState, v: &Varyings, front_facing: bool) -> Rgba8 {
-    let (mut c, secondary) = match &state.phong {
+fn lane_coords(v: &Varyings, at: usize) -> [f32; 4] {
+    [v[at], v[at + 1], v[at + 2], v[at + 3]]
+}
+
+/// The fragment's colours before texturing: the interpolated primary and secondary
+/// colours, or under Phong shading the colours lit here.
+#[inline]
+fn base_colors(state: &FragmentState, v: &Varyings, front_facing: bool) -> ([f32; 4], [f32; 4]) {
+    match &state.phong {
         None => {
             let at = |k: usize| [v[k], v[k + 1], v[k + 2], v[k + 3]];
             (at(slot::COLOR), at(slot::SECONDARY_COLOR))
@@ -171,7 +227,13 @@ fn shade(state: &FragmentState, v: &Varyings, front_facing: bool) -> Rgba8 {
             let lit = phong.lit(v, front_facing);
             (lit.primary, lit.secondary)
         }
-    };
+    }
+}
+
+/// Colour sum (GL 2.1 §3.9) and fog (§3.10) as the draw enabled them, then 8-bit
+/// fixed point.
+#[inline]
+fn finish(state: &FragmentState, mut c: [f32; 4], secondary: [f32; 4], v: &Varyings) -> Rgba8 {
     if state.color_sum {
         for k in 0..3 {
             c[k] = (c[k] + secondary[k]).clamp(0.0, 1.0);
@@ -183,21 +245,89 @@ fn shade(state: &FragmentState, v: &Varyings, front_facing: bool) -> Rgba8 {
     c.map(to_unorm8)
 }
 
-/// Shades one fragment, runs the per-fragment operations and writes it.
+/// The fixed-function fragment colour without texturing.
 #[inline]
-pub fn process(fb: &mut RenderTarget, state: &FragmentState, fragment: &Fragment) {
-    let color = shade(state, &fragment.varyings, fragment.front_facing);
+fn shade(state: &FragmentState, v: &Varyings, front_facing: bool) -> Rgba8 {
+    let (c, secondary) = base_colors(state, v, front_facing);
+    finish(state, c, secondary, v)
+}
+
+/// The fixed-function fragment colour with texturing: the units' environments in
+/// order over the primary colour (§3.8.15), `texels` their texture values by unit.
+#[inline]
+fn shade_textured(
+    state: &FragmentState,
+    texturing: &Texturing,
+    texels: &[[f32; 4]; MAX_TEXTURE_UNITS],
+    v: &Varyings,
+    front_facing: bool,
+) -> Rgba8 {
+    let (primary, secondary) = base_colors(state, v, front_facing);
+    let mut c = primary;
+    for stage in &texturing.units {
+        c = stage.env.apply(stage.unit, texels, primary, c);
+    }
+    finish(state, c, secondary, v)
+}
+
+/// Shades one fragment, runs the per-fragment operations and writes it; `derivatives`
+/// are its primitive's texture-coordinate derivatives.
+#[inline]
+pub fn process(fb: &mut RenderTarget, state: &FragmentState, fragment: &Fragment, derivatives: &TexDerivatives) {
+    let v = &fragment.varyings;
+    let color = match &state.texturing {
+        None => shade(state, v, fragment.front_facing),
+        Some(tex) => {
+            let mut texels = [[0.0; 4]; MAX_TEXTURE_UNITS];
+            for stage in &tex.units {
+                let (u, sampler) = (stage.unit, &stage.sampler);
+                let c = sampler.project(lane_coords(v, slot::TEXCOORD0 + 4 * u));
+                let lod = sampler.lod(derivatives.ddx[u], derivatives.ddy[u], c);
+                texels[u] = sampler.sample(c, lod);
+            }
+            shade_textured(state, tex, &texels, v, fragment.front_facing)
+        }
+    };
     process_rgba8(fb, state, fragment.x, fragment.y, fragment.z, fragment.front_facing, color);
 }
 
 /// Shades the covered lanes of a quad, runs the per-fragment operations on each and
-/// writes them: the general loop's unit (the helper lanes' varyings are there for what
-/// needs differences across the quad; the fixed-function colour does not).
+/// writes them: the general loop's unit. Under texturing the quad's helper lanes are
+/// there too: their coordinates give the differences λ is worked out from.
 #[inline]
 pub fn process_quad(fb: &mut RenderTarget, state: &FragmentState, quad: &Quad) {
-    for lane in 0..4 {
+    let Some(tex) = &state.texturing else {
+        for lane in 0..4 {
+            if quad.mask & (1 << lane) != 0 {
+                let color = shade(state, &quad.varyings[lane], quad.front_facing);
+                let (x, y) = (quad.x + lane % 2, quad.y + lane / 2);
+                process_rgba8(fb, state, x, y, quad.z[lane], quad.front_facing, color);
+            }
+        }
+        return;
+    };
+    let mut texels = [[[0.0; 4]; MAX_TEXTURE_UNITS]; 4];
+    for stage in &tex.units {
+        let (u, sampler) = (stage.unit, &stage.sampler);
+        let at = slot::TEXCOORD0 + 4 * u;
+        let c: [[f32; 3]; 4] = std::array::from_fn(|l| sampler.project(lane_coords(&quad.varyings[l], at)));
+        // Lanes 0 and 1 are a row, lanes 0 and 2 a column.
+        let lod = if sampler.needs_lod() {
+            let ddx = std::array::from_fn(|k| c[1][k] - c[0][k]);
+            let ddy = std::array::from_fn(|k| c[2][k] - c[0][k]);
+            sampler.lod(ddx, ddy, c[0])
+        } else {
+            0.0
+        };
+        for (lane, texel) in texels.iter_mut().enumerate() {
+            if quad.mask & (1 << lane) != 0 {
+                texel[u] = sampler.sample(c[lane], lod);
+            }
+        }
+    }
+    for (lane, texels) in texels.iter().enumerate() {
         if quad.mask & (1 << lane) != 0 {
-            let color = shade(state, &quad.varyings[lane], quad.front_facing);
+            let color = shade_textured(state, tex, texels, &quad.varyings[lane], quad.front_facing);
             let (x, y) = (quad.x + lane % 2, quad.y + lane / 2);
             process_rgba8(fb, state, x, y, quad.z[lane], quad.front_facing, color);
         }

@@ -31,6 +31,8 @@ pub mod pixel_rect;
 pub mod present;
 pub mod quad;
 pub mod raster;
+pub mod sampler;
 pub mod setup;
+pub mod texenv;
 pub mod vertex;
 pub mod viewport;

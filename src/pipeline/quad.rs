@@ -69,7 +69,7 @@ impl Kernel {
     /// The fastest loop that is exact for `state`.
     pub fn select(state: &FragmentState) -> Kernel {
         let ops = &state.ops;
-        let plain_color = state.phong.is_none() && !state.color_sum;
+        let plain_color = state.phong.is_none() && !state.color_sum && state.texturing.is_none();
         let one_buffer = state.front != state.back;
         let depth = Some(match ops.depth {
             None => FastDepth::Off,
@@ -169,9 +169,9 @@ const PERSPECTIVE: u8 = 2;
 /// Every state: the block's 2×2 quads, each covered lane through the per-fragment
 /// operations of `fragment`.
 fn general_block(t: &mut RenderTarget, s: &FragmentState, tri: &Triangle, bx: usize, by: usize, mask: u64) {
-    // The fixed-function colour takes no differences across a quad: no helper lanes
-    // (texturing will ask for them).
-    tri.block_quads(bx, by, mask, false, |q| fragment::process_quad(t, s, q));
+    // The fixed-function colour takes no differences across a quad: helper lanes only
+    // for texturing's λ.
+    tri.block_quads(bx, by, mask, s.texturing.is_some(), |q| fragment::process_quad(t, s, q));
 }
 
 /// A plane over a block, in parts: [`Plane::row`] for each of the block's eight rows
