@@ -45,7 +45,17 @@ const TEXELS_2X2: [u8; 16] = [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 25
 
 fn texture_2x2(gl: &mut Gl, filter: u32) {
     gl.bind_texture(gl::TEXTURE_2D, 1);
-    gl.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&TEXELS_2X2));
+    gl.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        2,
+        2,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&TEXELS_2X2),
+    );
     gl.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, filter as i32);
     gl.tex_parameteri(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, filter as i32);
     gl.enable(gl::TEXTURE_2D);
@@ -141,7 +151,17 @@ fn a_queued_draw_samples_the_texture_as_it_was() {
                 gl.color4f(1.0, 1.0, 1.0, 1.0);
                 textured_quad(gl, [0.0, 0.0, 8.0, 8.0], [0.0, 0.0, 1.0, 1.0]);
                 // Replace the red texel before the draw is rasterized.
-                gl.tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[9, 9, 9, 255]);
+                gl.tex_sub_image_2d(
+                    gl::TEXTURE_2D,
+                    0,
+                    0,
+                    0,
+                    1,
+                    1,
+                    gl::RGBA,
+                    gl::UNSIGNED_BYTE,
+                    &[9, 9, 9, 255],
+                );
                 assert_eq!(pixel(gl, 1, 1), [255, 0, 0, 255], "{backend:?}");
                 textured_quad(gl, [0.0, 0.0, 8.0, 8.0], [0.0, 0.0, 1.0, 1.0]);
                 assert_eq!(pixel(gl, 1, 1), [9, 9, 9, 255], "{backend:?}");

@@ -202,7 +202,13 @@ pub fn line(
 
 /// Rasterizes a point into `target`: its texture coordinates are the same over it, so
 /// their derivatives are 0.
-pub fn point(state: &RasterState, v: &WindowVertex, front: bool, bounds: PixelRect, target: &mut RenderTarget) {
+pub fn point(
+    state: &RasterState,
+    v: &WindowVertex,
+    front: bool,
+    bounds: PixelRect,
+    target: &mut RenderTarget,
+) {
     let derivatives = TexDerivatives::default();
     point_fragments(state, v, front, bounds, |f| fragment::process(target, &state.fragment, f, &derivatives));
 }

@@ -273,7 +273,12 @@ fn shade_textured(
 /// Shades one fragment, runs the per-fragment operations and writes it; `derivatives`
 /// are its primitive's texture-coordinate derivatives.
 #[inline]
-pub fn process(fb: &mut RenderTarget, state: &FragmentState, fragment: &Fragment, derivatives: &TexDerivatives) {
+pub fn process(
+    fb: &mut RenderTarget,
+    state: &FragmentState,
+    fragment: &Fragment,
+    derivatives: &TexDerivatives,
+) {
     let v = &fragment.varyings;
     let color = match &state.texturing {
         None => shade(state, v, fragment.front_facing),

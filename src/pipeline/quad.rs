@@ -33,6 +33,8 @@ use super::fragment_ops::{Blend, ColorOp};
 use super::framebuffer::{RenderTarget, Rgba8};
 use super::lanes::{self, F32s, LANES, SPAN_WIDTH, U32s};
 use super::raster::triangle::{BLOCK, Plane, Triangle};
+use super::sampler::{Sampler, unorm8_to_float};
+use super::texenv::UnitStage;
 use super::vertex::slot;
 use crate::state::fragment::CompareFunc;
 
@@ -62,14 +64,33 @@ pub enum FastBlend {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kernel {
     General,
-    Fast { depth: FastDepth, blend: FastBlend, fog: bool },
+    /// `texture`: texture unit 0 alone samples a 2D colour texture under MODULATE
+    /// ([`fast_texture`]).
+    Fast {
+        depth: FastDepth,
+        blend: FastBlend,
+        fog: bool,
+        texture: bool,
+    },
+}
+
+/// The one unit a fast loop can texture with: unit 0, a texture the sampler's fast
+/// form takes ([`Sampler::is_fast`]), MODULATE of colour and alpha.
+pub fn fast_texture(state: &FragmentState) -> Option<&UnitStage> {
+    let units = &state.texturing.as_deref()?.units;
+    match units.as_slice() {
+        [stage] if stage.unit == 0 && stage.sampler.is_fast() && stage.env.is_plain_modulate() => Some(stage),
+        _ => None,
+    }
 }
 
 impl Kernel {
     /// The fastest loop that is exact for `state`.
     pub fn select(state: &FragmentState) -> Kernel {
         let ops = &state.ops;
-        let plain_color = state.phong.is_none() && !state.color_sum && state.texturing.is_none();
+        let texture = state.texturing.is_some();
+        let plain_texture = !texture || fast_texture(state).is_some();
+        let plain_color = state.phong.is_none() && !state.color_sum && plain_texture;
         let one_buffer = state.front != state.back;
         let depth = Some(match ops.depth {
             None => FastDepth::Off,
@@ -86,16 +107,20 @@ impl Kernel {
             _ => None,
         };
         match (plain_color && one_buffer && ops.alpha.is_none() && ops.stencil.is_none(), depth, blend) {
-            (true, Some(depth), Some(blend)) => Kernel::Fast { depth, blend, fog: state.fog.is_some() },
+            (true, Some(depth), Some(blend)) => {
+                Kernel::Fast { depth, blend, fog: state.fog.is_some(), texture }
+            }
             _ => Kernel::General,
         }
     }
 
     /// How many varyings a triangle's set-up must give planes for: the fast loops read
-    /// the primary colour, and the fog coordinate under fog.
+    /// the primary colour, the fog coordinate under fog, unit 0's coordinates when
+    /// texturing.
     pub fn varyings_needed(&self, varying_count: usize) -> usize {
         match self {
             Kernel::General => varying_count,
+            Kernel::Fast { texture: true, .. } => varying_count.min(slot::TEXCOORD0 + 4),
             Kernel::Fast { fog: false, .. } => varying_count.min(slot::COLOR + 4),
             Kernel::Fast { fog: true, .. } => varying_count.min(slot::FOG + 1),
         }
@@ -103,7 +128,10 @@ impl Kernel {
 
     /// The block shader for a triangle of this draw.
     pub fn shader(&self, triangle: &Triangle) -> BlockShader {
-        let Kernel::Fast { depth, blend, fog } = *self else { return general_block };
+        let Kernel::Fast { depth, blend, fog, texture } = *self else { return general_block };
+        if texture && triangle.varying_count < slot::TEXCOORD0 + 4 {
+            return general_block;
+        }
         let Some(source) = fast_source(triangle, fog) else { return general_block };
         let (test, write) = match depth {
             FastDepth::Off => (false, false),
@@ -383,8 +411,14 @@ fn fast_block_body<
     let rgba = (SOURCE != FLAT).then(|| [smooth(0), smooth(1), smooth(2), smooth(3)]);
     // 1/w divides the colours of a perspective triangle, and under fog the fog
     // coordinate of any triangle with unequal w (a flat one's too).
+    let texture = fast_texture(s).map(|unit| {
+        let plane = |k: usize| BlockPlane::new(&tri.varyings[slot::TEXCOORD0 + k], fx0, fy0);
+        (&unit.sampler, [plane(0), plane(1), plane(3)])
+    });
     let inv_w = match tri.inv_w {
-        Some(p) if SOURCE == PERSPECTIVE || (FOG && SOURCE == FLAT) => Some(BlockPlane::new(&p, fx0, fy0)),
+        Some(p) if SOURCE == PERSPECTIVE || (FOG && SOURCE == FLAT) || texture.is_some() => {
+            Some(BlockPlane::new(&p, fx0, fy0))
+        }
         _ => None,
     };
     for r in 0..BLOCK / 2 {
@@ -417,7 +451,7 @@ fn fast_block_body<
             }
         }
         let src: U32s = match (&rgba, fog) {
-            (None, None) => [flat; LANES],
+            (None, None) if texture.is_none() => [flat; LANES],
             _ => {
                 let (mut red, mut green, mut blue, mut alpha) = match &rgba {
                     Some([pr, pg, pb, pa]) => (pr.at(r), pg.at(r), pb.at(r), pa.at(r)),
@@ -429,10 +463,16 @@ fn fast_block_body<
                     ),
                 };
                 let mut fog_coordinate = fog_plane.as_ref().map(|p| p.at(r));
+                let mut coords = texture.as_ref().map(|(_, [s, t, q])| [s.at(r), t.at(r), q.at(r)]);
                 if let Some(inv_w) = &inv_w {
                     let inv_w = inv_w.at(r);
                     for l in 0..LANES {
                         let w = 1.0 / inv_w[l];
+                        if let Some([s, t, q]) = &mut coords {
+                            s[l] *= w;
+                            t[l] *= w;
+                            q[l] *= w;
+                        }
                         if SOURCE == PERSPECTIVE {
                             red[l] *= w;
                             green[l] *= w;
@@ -443,6 +483,11 @@ fn fast_block_body<
                             c[l] *= w;
                         }
                     }
+                }
+                // §3.8.13: MODULATE by unit 0's texture, as the general loop's
+                // environment computes it.
+                if let (Some((sampler, _)), Some(coords)) = (&texture, &coords) {
+                    modulate_by_texture(sampler, coords, [&mut red, &mut green, &mut blue, &mut alpha]);
                 }
                 // GL 2.1 §3.10, as `fragment::shade`: the factor of the coordinate, then
                 // C′ = f·C + (1 − f)·C_f on red, green and blue.
@@ -486,6 +531,36 @@ fn fast_block_body<
     }
 }
 
+/// Multiplies a span's colours by the texture at its coordinates (s, t, q per lane):
+/// λ per quad from its lanes' differences (lanes 2k and 2k + 1 are a row, 2k and 8 + 2k
+/// a column), texels and arithmetic as `fragment::process_quad` and `texenv` give them
+/// (texture × previous, clamped to [0, 1]).
+#[inline(always)]
+fn modulate_by_texture(sampler: &Sampler, [s, t, q]: &[F32s; 3], colors: [&mut F32s; 4]) {
+    let mut projected = [[0.0f32; 3]; LANES];
+    for l in 0..LANES {
+        let inv = 1.0 / q[l];
+        projected[l] = [s[l] * inv, t[l] * inv, 0.0];
+    }
+    let mut lods = [0.0f32; SPAN_WIDTH / 2];
+    if sampler.needs_lod() {
+        for (k, lod) in lods.iter_mut().enumerate() {
+            let (c, right, up) = (projected[2 * k], projected[2 * k + 1], projected[SPAN_WIDTH + 2 * k]);
+            let ddx = [right[0] - c[0], right[1] - c[1], 0.0];
+            let ddy = [up[0] - c[0], up[1] - c[1], 0.0];
+            *lod = sampler.lod(ddx, ddy, c);
+        }
+    }
+    let [red, green, blue, alpha] = colors;
+    for l in 0..LANES {
+        let texel = sampler.sample_color8(projected[l], lods[(l % SPAN_WIDTH) / 2]).map(unorm8_to_float);
+        red[l] = lanes::clamp01(texel[0] * red[l]);
+        green[l] = lanes::clamp01(texel[1] * green[l]);
+        blue[l] = lanes::clamp01(texel[2] * blue[l]);
+        alpha[l] = lanes::clamp01(texel[3] * alpha[l]);
+    }
+}
+
 /// Asks the cache for the rows of the block whose first row starts at element `start`
 /// of `buf`, row i at `start + i · step` (a hint: nothing is read, and addresses past
 /// the buffer are never dereferenced).
@@ -505,20 +580,31 @@ fn prefetch_rows<T>(buf: &[T], start: usize, step: isize) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::objects::texture::{BaseFormat, Filter, Level, Texels, TextureData, TextureTarget, Wrap};
     use crate::pipeline::clear::PixelRect;
     use crate::pipeline::fragment::{Fog, FogEquation};
     use crate::pipeline::fragment_ops::{DepthTest, FragmentOps};
     use crate::pipeline::framebuffer::{Framebuffer, FramebufferConfig};
     use crate::pipeline::raster::FlatColors;
+    use crate::pipeline::texenv::{Env, Texturing};
     use crate::pipeline::vertex::MAX_VARYINGS;
     use crate::pipeline::viewport::WindowVertex;
     use crate::state::fragment::BlendFactor;
+    use crate::state::texture::TextureEnv;
+    use std::sync::Arc;
 
     fn vertex(x: f32, y: f32, z: f32, inv_w: f32, rgba: [f32; 4]) -> WindowVertex {
         let mut varyings = [0.0; MAX_VARYINGS];
         varyings[..4].copy_from_slice(&rgba);
         varyings[slot::SECONDARY_COLOR] = 0.3;
         varyings[slot::FOG] = x * 0.25 - 1.0;
+        // Texture coordinates reaching past [0, 1], q not 1 everywhere.
+        varyings[slot::TEXCOORD0..slot::TEXCOORD0 + 4].copy_from_slice(&[
+            x / 3.0 - 0.5,
+            y / 5.0,
+            0.0,
+            1.0 + x / 40.0,
+        ]);
         WindowVertex { x, y, z, inv_w, varyings, edge_flag: true }
     }
 
@@ -576,7 +662,8 @@ mod tests {
             for t in tris.iter().chain(&tris) {
                 let provoking: FlatColors = std::array::from_fn(|k| t[2].varyings[k]);
                 let flat = flat.then_some(&provoking);
-                let count = if fast { kernel.varyings_needed(slot::FOG + 1) } else { slot::FOG + 1 };
+                let all = if state.texturing.is_some() { slot::TEXCOORD0 + 4 } else { slot::FOG + 1 };
+                let count = if fast { kernel.varyings_needed(all) } else { all };
                 let tri = Triangle::new([&t[0], &t[1], &t[2]], count, flat, true, bounds).unwrap();
                 assert_eq!(
                     fast_source(&tri, state.fog.is_some()),
@@ -601,6 +688,70 @@ mod tests {
         if state.ops.depth.is_none_or(|d| d.func == CompareFunc::Always) {
             assert_ne!(results[0].0, start.front, "nothing drawn");
         }
+    }
+
+    /// Texture unit 0 with an 8×4 RGBA texture and its mipmaps, under MODULATE.
+    fn textured(state: FragmentState, min: Filter, mag: Filter, wrap: [Wrap; 2]) -> FragmentState {
+        let mut data = TextureData::new(TextureTarget::D2);
+        let texels =
+            (0..32u32).map(|i| [(i * 37) as u8, (i * 91) as u8, (255 - i * 5) as u8, (i * 8 + 3) as u8]);
+        data.set_level(
+            0,
+            0,
+            Some(Level {
+                width: 8,
+                height: 4,
+                depth: 1,
+                border: 0,
+                internal_format: 0x1908,
+                base: BaseFormat::Rgba,
+                texels: Texels::Color(texels.collect()),
+            }),
+        );
+        data.params.generate_mipmap = true;
+        data.generate_mipmaps_if_asked(0, 0);
+        data.params.min_filter = min;
+        data.params.mag_filter = mag;
+        data.params.wrap = [wrap[0], wrap[1], Wrap::Repeat];
+        let sampler = Sampler::new(TextureTarget::D2, &data, 0.0).unwrap();
+        let env = Env::new(&TextureEnv::default(), sampler.base_format);
+        state.with_texturing(Some(Arc::new(Texturing { units: vec![UnitStage { unit: 0, sampler, env }] })))
+    }
+
+    #[test]
+    fn fast_textured_loops_draw_what_the_general_loop_draws() {
+        let depth = Some(DepthTest { func: CompareFunc::Lequal, write: true });
+        for (min, mag) in [
+            (Filter::Linear, Filter::Linear),
+            (Filter::Nearest, Filter::Nearest),
+            (Filter::LinearMipmapLinear, Filter::Linear),
+            (Filter::NearestMipmapNearest, Filter::Linear),
+            (Filter::LinearMipmapNearest, Filter::Nearest),
+        ] {
+            for wrap in [[Wrap::Repeat; 2], [Wrap::ClampToEdge, Wrap::MirroredRepeat]] {
+                for flat in [false, true] {
+                    let plain = textured(state(depth, FastBlend::Off, [true; 4]), min, mag, wrap);
+                    assert!(matches!(Kernel::select(&plain), Kernel::Fast { texture: true, .. }));
+                    same_pixels(&plain, flat);
+                }
+            }
+        }
+        let fog = Fog { equation: FogEquation::linear(-1.0, 8.0), color: [0.2, 0.9, 0.4] };
+        let blended = textured(
+            state(None, FastBlend::SourceAlpha, [true; 4]),
+            Filter::Linear,
+            Filter::Linear,
+            [Wrap::Repeat; 2],
+        );
+        same_pixels(&blended.with_coloring(false, Some(fog)), false);
+        // Not fast: a border-reading wrap, another environment.
+        let border = textured(
+            state(depth, FastBlend::Off, [true; 4]),
+            Filter::Linear,
+            Filter::Linear,
+            [Wrap::ClampToBorder; 2],
+        );
+        assert_eq!(Kernel::select(&border), Kernel::General);
     }
 
     fn state(depth: Option<DepthTest>, blend: FastBlend, mask: [bool; 4]) -> FragmentState {
@@ -656,13 +807,18 @@ mod tests {
         let fast = state(None, FastBlend::Off, [true; 4]);
         assert_eq!(
             Kernel::select(&fast),
-            Kernel::Fast { depth: FastDepth::Off, blend: FastBlend::Off, fog: false }
+            Kernel::Fast { depth: FastDepth::Off, blend: FastBlend::Off, fog: false, texture: false }
         );
         let greater =
             state(Some(DepthTest { func: CompareFunc::Greater, write: true }), FastBlend::Off, [true; 4]);
         assert_eq!(
             Kernel::select(&greater),
-            Kernel::Fast { depth: FastDepth::Test { write: true }, blend: FastBlend::Off, fog: false }
+            Kernel::Fast {
+                depth: FastDepth::Test { write: true },
+                blend: FastBlend::Off,
+                fog: false,
+                texture: false
+            }
         );
         let alpha_tested = FragmentState {
             ops: FragmentOps {

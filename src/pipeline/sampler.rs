@@ -23,7 +23,7 @@
 //! stays 8-bit; depth comparisons (§3.8.14) are filtered in float.
 
 use crate::objects::texture::{
-    BaseFormat, CompareFunc, DepthMode, Filter, Level, TextureData, TextureTarget, Texels, Wrap,
+    BaseFormat, CompareFunc, DepthMode, Filter, Level, Texels, TextureData, TextureTarget, Wrap,
 };
 use std::sync::Arc;
 
@@ -118,7 +118,8 @@ impl PartialEq for Sampler {
         self.target == other.target
             && self.images.len() == other.images.len()
             && self.images.iter().zip(&other.images).all(|(a, b)| Arc::ptr_eq(&a.level, &b.level))
-            && (self.min_filter, self.mag_filter, self.wrap) == (other.min_filter, other.mag_filter, other.wrap)
+            && (self.min_filter, self.mag_filter, self.wrap)
+                == (other.min_filter, other.mag_filter, other.wrap)
             && (self.border_color, self.border_depth) == (other.border_color, other.border_depth)
             && (self.lod_bias, self.min_lod, self.max_lod) == (other.lod_bias, other.min_lod, other.max_lod)
             && (self.depth, self.base_format) == (other.depth, other.base_format)
@@ -138,7 +139,9 @@ fn mipmap_chain(levels: &[Option<Arc<Level>>], base: usize, max_level: usize, di
     for level in base + 1..=q {
         expect = expect.map(|s| (s / 2).max(1));
         let image = levels.get(level)?.as_ref()?;
-        if image.inner_size() != expect || image.internal_format != top.internal_format || image.border != top.border
+        if image.inner_size() != expect
+            || image.internal_format != top.internal_format
+            || image.border != top.border
         {
             return None;
         }
@@ -184,10 +187,8 @@ impl Sampler {
             .flat_map(|face| (base..=last).map(move |level| (face, level)))
             .map(|(face, level)| data.shared_level(face, level).map(MipImage::new))
             .collect::<Option<Vec<_>>>()?;
-        let depth = (top.base == BaseFormat::DepthComponent).then_some(DepthSampling {
-            compare: p.compare.then_some(p.compare_func),
-            mode: p.depth_mode,
-        });
+        let depth = (top.base == BaseFormat::DepthComponent)
+            .then_some(DepthSampling { compare: p.compare.then_some(p.compare_func), mode: p.depth_mode });
         let base_format = match depth.map(|d| d.mode) {
             None => top.base,
             Some(DepthMode::Luminance) => BaseFormat::Luminance,
@@ -282,13 +283,19 @@ impl Sampler {
             Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
                 // d = level_base for λ ≤ ½, else ⌈λ + ½⌉ − 1, at most q.
                 let d = if lod <= 0.5 { 0 } else { ((lod + 0.5).ceil() - 1.0).min(q as f32) as usize };
-                let filter =
-                    if self.min_filter == Filter::NearestMipmapNearest { Filter::Nearest } else { Filter::Linear };
+                let filter = if self.min_filter == Filter::NearestMipmapNearest {
+                    Filter::Nearest
+                } else {
+                    Filter::Linear
+                };
                 (d, None, filter)
             }
             Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => {
-                let filter =
-                    if self.min_filter == Filter::NearestMipmapLinear { Filter::Nearest } else { Filter::Linear };
+                let filter = if self.min_filter == Filter::NearestMipmapLinear {
+                    Filter::Nearest
+                } else {
+                    Filter::Linear
+                };
                 if lod >= q as f32 {
                     return (q, None, filter);
                 }
@@ -303,25 +310,44 @@ impl Sampler {
     /// The filtered texture value at projected coordinates `c` for λ = `lod`: R, G, B, A
     /// in [0, 1] as the base format gives them (table 3.20).
     pub fn sample(&self, c: [f32; 3], lod: f32) -> [f32; 4] {
+        if self.depth.is_none() {
+            return self.sample_color8(c, lod).map(unorm8_to_float);
+        }
         let (face, c) = self.face_coords(c);
         let images = &self.images[face * self.levels..][..self.levels];
         let (first, second, filter) = self.select(lod);
-        if self.depth.is_none() {
-            let mut color = self.color(&images[first], filter, c);
-            if let Some((level, weight)) = second {
-                let other = self.color(&images[level], filter, c);
-                for (a, b) in color.iter_mut().zip(other) {
-                    *a = lerp8(*a, b, weight);
-                }
-            }
-            color.map(|v| v as f32 * (1.0 / 255.0))
-        } else {
-            let mut v = self.depth_sample(&images[first], filter, c);
-            if let Some((level, weight)) = second {
-                v += (self.depth_sample(&images[level], filter, c) - v) * (weight as f32 / 256.0);
-            }
-            self.depth_value(v)
+        let mut v = self.depth_sample(&images[first], filter, c);
+        if let Some((level, weight)) = second {
+            v += (self.depth_sample(&images[level], filter, c) - v) * (weight as f32 / 256.0);
         }
+        self.depth_value(v)
+    }
+
+    /// A colour texture's filtered value at `c` for λ = `lod`, 8-bit components (what
+    /// [`sample`](Self::sample) returns scaled to [0, 1]; the fast loops call this).
+    #[inline]
+    pub fn sample_color8(&self, c: [f32; 3], lod: f32) -> [i32; 4] {
+        let (face, c) = self.face_coords(c);
+        let images = &self.images[face * self.levels..][..self.levels];
+        let (first, second, filter) = self.select(lod);
+        let mut color = self.color(&images[first], filter, c);
+        if let Some((level, weight)) = second {
+            let other = self.color(&images[level], filter, c);
+            for (a, b) in color.iter_mut().zip(other) {
+                *a = lerp8(*a, b, weight);
+            }
+        }
+        color
+    }
+
+    /// Whether the fast loops can sample this texture: a 2D colour texture whose wrap
+    /// modes never read the border colour.
+    pub fn is_fast(&self) -> bool {
+        self.target == TextureTarget::D2
+            && self.depth.is_none()
+            && self.wrap[..2]
+                .iter()
+                .all(|w| matches!(w, Wrap::Repeat | Wrap::ClampToEdge | Wrap::MirroredRepeat))
     }
 
     /// The face a cube-map direction selects and its (s, t) in the face (table 3.19);
@@ -452,6 +478,12 @@ pub fn fast_log2(x: f32) -> f32 {
     let exponent = ((bits >> 23) & 0xFF) as i32 - 127;
     let mantissa = f32::from_bits((bits & 0x007F_FFFF) | 0x3F80_0000);
     exponent as f32 + (mantissa - 1.0)
+}
+
+/// An 8-bit texture component as a colour component in [0, 1].
+#[inline(always)]
+pub fn unorm8_to_float(v: i32) -> f32 {
+    v as f32 * (1.0 / 255.0)
 }
 
 /// a + (b − a)·w/256 for 8-bit values and an 8-bit weight.
@@ -633,8 +665,11 @@ mod tests {
         let one = texture(vec![level(4, 4, texel(1))], nearest());
         assert!(Sampler::new(TextureTarget::D2, &one, 0.0).is_some());
         // A full chain 4×4, 2×2, 1×1 is complete; a wrong size is not.
-        let chain = vec![level(4, 4, texel(1)), level(2, 2, texel(2)[..4].to_vec()), level(1, 1, vec![[3; 4]])];
-        assert!(Sampler::new(TextureTarget::D2, &texture(chain.clone(), TextureParams::default()), 0.0).is_some());
+        let chain =
+            vec![level(4, 4, texel(1)), level(2, 2, texel(2)[..4].to_vec()), level(1, 1, vec![[3; 4]])];
+        assert!(
+            Sampler::new(TextureTarget::D2, &texture(chain.clone(), TextureParams::default()), 0.0).is_some()
+        );
         let mut wrong = chain.clone();
         wrong[1] = level(2, 1, vec![[2; 4]; 2]);
         assert!(Sampler::new(TextureTarget::D2, &texture(wrong, TextureParams::default()), 0.0).is_none());
@@ -647,9 +682,11 @@ mod tests {
 
     #[test]
     fn levels_follow_lambda() {
-        let chain = vec![level(4, 4, vec![[10; 4]; 16]), level(2, 2, vec![[20; 4]; 4]), level(1, 1, vec![[30; 4]])];
+        let chain =
+            vec![level(4, 4, vec![[10; 4]; 16]), level(2, 2, vec![[20; 4]; 4]), level(1, 1, vec![[30; 4]])];
         let at = |filter: Filter, lod: f32| {
-            let params = TextureParams { min_filter: filter, mag_filter: Filter::Nearest, ..TextureParams::default() };
+            let params =
+                TextureParams { min_filter: filter, mag_filter: Filter::Nearest, ..TextureParams::default() };
             let s = Sampler::new(TextureTarget::D2, &texture(chain.clone(), params), 0.0).unwrap();
             (s.sample([0.3, 0.3, 0.0], lod)[0] * 255.0).round() as u8
         };
@@ -663,17 +700,23 @@ mod tests {
         assert_eq!(at(Filter::NearestMipmapLinear, 2.0), 30);
         // The scale factor: a quad stepping 1/4 texel per pixel on a 4×4 texture is
         // λ = log2(4 · ½) = 1.
-        let s = Sampler::new(TextureTarget::D2, &texture(chain.clone(), TextureParams::default()), 0.0).unwrap();
+        let s =
+            Sampler::new(TextureTarget::D2, &texture(chain.clone(), TextureParams::default()), 0.0).unwrap();
         assert_eq!(s.lod([0.5, 0.0, 0.0], [0.0, 0.25, 0.0], [0.0; 3]), 1.0);
         assert_eq!(s.lod([0.0; 3], [0.0; 3], [0.0; 3]), -1000.0);
-        let biased = Sampler::new(TextureTarget::D2, &texture(chain, TextureParams::default()), 100.0).unwrap();
+        let biased =
+            Sampler::new(TextureTarget::D2, &texture(chain, TextureParams::default()), 100.0).unwrap();
         assert_eq!(biased.lod([0.5, 0.0, 0.0], [0.0; 3], [0.0; 3]), 1.0 + MAX_TEXTURE_LOD_BIAS);
     }
 
     #[test]
     fn linear_filtering_weighs_the_four_neighbours() {
         let texels = vec![[0, 0, 0, 255], [200, 0, 0, 255], [0, 100, 0, 255], [200, 100, 0, 255]];
-        let params = TextureParams { min_filter: Filter::Linear, mag_filter: Filter::Linear, ..TextureParams::default() };
+        let params = TextureParams {
+            min_filter: Filter::Linear,
+            mag_filter: Filter::Linear,
+            ..TextureParams::default()
+        };
         let s = Sampler::new(TextureTarget::D2, &texture(vec![level(2, 2, texels)], params), 0.0).unwrap();
         // The middle of the texture: half of each.
         let c = s.sample([0.5, 0.5, 0.0], -1.0).map(|v| (v * 255.0).round() as u8);

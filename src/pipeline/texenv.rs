@@ -54,11 +54,7 @@ impl Stage {
     fn new(func: CombineFunc, args: &[(CombineSource, CombineOperand)]) -> Stage {
         let pad = (CombineSource::Previous, CombineOperand::SrcAlpha);
         let at = |i: usize| args.get(i).copied().unwrap_or(pad);
-        Stage {
-            func,
-            args: std::array::from_fn(|i| Arg { source: at(i).0, operand: at(i).1 }),
-            scale: 1.0,
-        }
+        Stage { func, args: std::array::from_fn(|i| Arg { source: at(i).0, operand: at(i).1 }), scale: 1.0 }
     }
 }
 
@@ -79,10 +75,13 @@ impl Env {
         let add_rgb = Stage::new(F::Add, &[(Texture, SrcColor), (Previous, SrcColor)]);
         let add_a = Stage::new(F::Add, &[(Texture, SrcAlpha), (Previous, SrcAlpha)]);
         // C_p (1 − C_s) + C_c C_s.
-        let blend_rgb = Stage::new(F::Interpolate, &[(Constant, SrcColor), (Previous, SrcColor), (Texture, SrcColor)]);
-        let blend_a = Stage::new(F::Interpolate, &[(Constant, SrcAlpha), (Previous, SrcAlpha), (Texture, SrcAlpha)]);
+        let blend_rgb =
+            Stage::new(F::Interpolate, &[(Constant, SrcColor), (Previous, SrcColor), (Texture, SrcColor)]);
+        let blend_a =
+            Stage::new(F::Interpolate, &[(Constant, SrcAlpha), (Previous, SrcAlpha), (Texture, SrcAlpha)]);
         // C_p (1 − A_s) + C_s A_s.
-        let decal_rgb = Stage::new(F::Interpolate, &[(Texture, SrcColor), (Previous, SrcColor), (Texture, SrcAlpha)]);
+        let decal_rgb =
+            Stage::new(F::Interpolate, &[(Texture, SrcColor), (Previous, SrcColor), (Texture, SrcAlpha)]);
         let (rgb, alpha) = match (env.mode, base) {
             (EnvMode::Combine, _) => (Stage::of(&env.rgb), Stage::of(&env.alpha)),
             // DECAL is defined for RGB and RGBA; Mesa applies the RGBA rule to every
@@ -282,17 +281,30 @@ mod tests {
     fn combine_functions_operands_and_scales() {
         use CombineOperand::*;
         use CombineSource::*;
-        let combine = |func: CombineFunc, sources: [CombineSource; 3], operands: [CombineOperand; 3], scale: f32| {
-            let mut env = mode(EnvMode::Combine);
-            env.rgb = Combiner { func, sources, operands, scale };
-            env.alpha = Combiner { func: CombineFunc::Replace, sources, operands: [SrcAlpha; 3], scale: 1.0 };
-            run(&env, BaseFormat::Rgba, TEX, PRIMARY)
-        };
+        let combine =
+            |func: CombineFunc, sources: [CombineSource; 3], operands: [CombineOperand; 3], scale: f32| {
+                let mut env = mode(EnvMode::Combine);
+                env.rgb = Combiner { func, sources, operands, scale };
+                env.alpha =
+                    Combiner { func: CombineFunc::Replace, sources, operands: [SrcAlpha; 3], scale: 1.0 };
+                run(&env, BaseFormat::Rgba, TEX, PRIMARY)
+            };
         let ops = [SrcColor, SrcColor, SrcColor];
-        assert!(close(combine(CombineFunc::Subtract, [Texture, Previous, Constant], ops, 1.0), [0.0, 0.0, 1.0, 0.5]));
-        assert!(close(combine(CombineFunc::AddSigned, [Texture, Previous, Constant], ops, 2.0), [1.0, 1.0, 1.0, 0.5]));
         assert!(close(
-            combine(CombineFunc::Modulate, [Constant, Texture, Previous], [OneMinusSrcColor, SrcAlpha, SrcColor], 4.0),
+            combine(CombineFunc::Subtract, [Texture, Previous, Constant], ops, 1.0),
+            [0.0, 0.0, 1.0, 0.5]
+        ));
+        assert!(close(
+            combine(CombineFunc::AddSigned, [Texture, Previous, Constant], ops, 2.0),
+            [1.0, 1.0, 1.0, 0.5]
+        ));
+        assert!(close(
+            combine(
+                CombineFunc::Modulate,
+                [Constant, Texture, Previous],
+                [OneMinusSrcColor, SrcAlpha, SrcColor],
+                4.0
+            ),
             [1.0, 1.0, 0.5, 1.0]
         ));
         // DOT3_RGBA: 4·((0 · 0) + (−0.25 · 0.5) + (0.5 · −0.5)) < 0, clamped, in alpha too.
