@@ -5,8 +5,8 @@
  * to Mesa's libOSMesa.
  *
  *     bench WORKLOAD WIDTH HEIGHT SECONDS OUTFILE
- *         WORKLOAD is fill, blend, clear, lit, small, lit_elements, small_arrays, gears
- *         or gears_immediate.
+ *         WORKLOAD is fill, blend, clear, lit, small, lit_elements, small_arrays, gears,
+ *         gears_immediate, textured or floor.
  *         Renders one warm-up frame, then
  *         frames until SECONDS have passed, each ending in glFinish; prints
  *             rate 123.4 Mpix/s frames 57 seconds 1.003 rss_kb 34000
@@ -21,7 +21,10 @@
  * torus as an indexed mesh from buffer objects (glDrawElements), small_arrays draws
  * small's triangles from client vertex arrays (glDrawArrays); gears draws glxgears'
  * three gears from display lists, gears_immediate the same commands in immediate mode
- * (rates in frames per second). Geometry is generated
+ * (rates in frames per second). textured is fill's quads textured with a 256x256 RGBA
+ * image, bilinear, MODULATE; floor is FLOOR_LAYERS receding planes seen in perspective,
+ * each filling the window, textured with a mipmapped 256x256 checkerboard, trilinear.
+ * Geometry is generated
  * before the clock starts, so the timed loop is GL calls only. The images do
  * not depend on the frame count, so both libraries' last frames can be compared.
  */
@@ -50,6 +53,10 @@
 #define SMALL_CELL 5
 
 #define MEMSET_BYTES (64u << 20)
+
+/* textured and floor: the texture's size; floor's planes per frame. */
+#define TEXTURE_SIZE 256
+#define FLOOR_LAYERS 4
 
 static double now_seconds(void)
 {
@@ -135,6 +142,107 @@ static void draw_fill(void)
 static void draw_clear(void)
 {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFinish();
+}
+
+/* A TEXTURE_SIZE^2 RGBA image: a smooth colour ramp under a fine checkerboard, so
+ * that both filtering and the level of detail show in the pixels. */
+static GLubyte *make_texture_image(void)
+{
+    GLubyte *image = malloc((size_t)TEXTURE_SIZE * TEXTURE_SIZE * 4);
+    int x, y;
+    if (!image)
+        die("out of memory");
+    for (y = 0; y < TEXTURE_SIZE; y++) {
+        for (x = 0; x < TEXTURE_SIZE; x++) {
+            GLubyte *p = image + ((size_t)y * TEXTURE_SIZE + x) * 4;
+            int check = ((x >> 3) ^ (y >> 3)) & 1;
+            p[0] = (GLubyte)(check ? 255 : x);
+            p[1] = (GLubyte)(check ? y : 40);
+            p[2] = (GLubyte)(check ? 90 : 255 - x);
+            p[3] = 255;
+        }
+    }
+    return image;
+}
+
+/* textured: fill's set-up plus a bilinear 256^2 texture, MODULATE. */
+static void setup_textured(void)
+{
+    GLubyte *image = make_texture_image();
+    setup_fill(0);
+    glBindTexture(GL_TEXTURE_2D, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, TEXTURE_SIZE, TEXTURE_SIZE, 0, GL_RGBA, GL_UNSIGNED_BYTE, image);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    free(image);
+}
+
+static void draw_textured(void)
+{
+    static const GLfloat palette[4][3] = {
+        {1.0f, 0.9f, 0.8f}, {0.8f, 1.0f, 0.9f}, {0.9f, 0.8f, 1.0f}, {1.0f, 1.0f, 0.7f},
+    };
+    static const GLfloat corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    int quad, corner;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (quad = 0; quad < FILL_QUADS; quad++) {
+        GLfloat depth = 0.8f - 0.2f * (GLfloat)quad;
+        /* Each quad shows the texture 3 to 4 times across: minified a little. */
+        GLfloat repeat = 3.0f + 0.125f * (GLfloat)quad;
+        for (corner = 0; corner < 4; corner++) {
+            glColor3fv(palette[(quad + corner) % 4]);
+            glTexCoord2f((corners[corner][0] + 1.0f) * 0.5f * repeat, (corners[corner][1] + 1.0f) * 0.5f * repeat);
+            glVertex3f(corners[corner][0], corners[corner][1], depth);
+        }
+    }
+    glEnd();
+    glFinish();
+}
+
+/* floor: a perspective camera looking 40 degrees down at planes y = -1 + 0.01 i (each
+ * nearer than the last), which fill the window; a mipmapped checkerboard, trilinear. */
+static void setup_floor(int width, int height)
+{
+    GLubyte *image = make_texture_image();
+    GLfloat aspect = (GLfloat)height / (GLfloat)width;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.0, 1.0, -aspect, aspect, 1.0, 2000.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glRotatef(40.0f, 1.0f, 0.0f, 0.0f);
+    glBindTexture(GL_TEXTURE_2D, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, TEXTURE_SIZE, TEXTURE_SIZE, 0, GL_RGBA, GL_UNSIGNED_BYTE, image);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glEnable(GL_TEXTURE_2D);
+    free(image);
+}
+
+static void draw_floor(void)
+{
+    static const GLfloat corners[4][2] = {{-1000, 2}, {1000, 2}, {1000, -1000}, {-1000, -1000}};
+    int layer, corner;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (layer = 0; layer < FLOOR_LAYERS; layer++) {
+        GLfloat y = -1.0f + 0.01f * (GLfloat)layer;
+        glColor3f(1.0f - 0.1f * (GLfloat)layer, 1.0f, 0.8f + 0.05f * (GLfloat)layer);
+        for (corner = 0; corner < 4; corner++) {
+            /* The texture repeats every 4 units of floor. */
+            glTexCoord2f(corners[corner][0] * 0.25f, corners[corner][1] * 0.25f);
+            glVertex3f(corners[corner][0], y, corners[corner][1]);
+        }
+    }
+    glEnd();
     glFinish();
 }
 
@@ -537,7 +645,8 @@ static void write_image(const char *path, const void *pixels, size_t bytes)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: bench fill|blend|clear|lit|small|lit_elements|small_arrays|gears|gears_immediate WIDTH "
+    fprintf(stderr, "usage: bench fill|blend|clear|lit|small|lit_elements|small_arrays|gears|gears_immediate|"
+                    "textured|floor WIDTH "
                     "HEIGHT SECONDS "
                     "OUTFILE\n"
                     "       bench memset SECONDS\n");
@@ -582,6 +691,16 @@ int main(int argc, char **argv)
         setup_fill(strcmp(workload, "blend") == 0);
         draw = draw_fill;
         work_per_frame = (double)FILL_QUADS * width * height;
+        unit = "Mpix/s";
+    } else if (strcmp(workload, "textured") == 0) {
+        setup_textured();
+        draw = draw_textured;
+        work_per_frame = (double)FILL_QUADS * width * height;
+        unit = "Mpix/s";
+    } else if (strcmp(workload, "floor") == 0) {
+        setup_floor(width, height);
+        draw = draw_floor;
+        work_per_frame = (double)FLOOR_LAYERS * width * height;
         unit = "Mpix/s";
     } else if (strcmp(workload, "clear") == 0) {
         setup_clear();

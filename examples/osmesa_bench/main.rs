@@ -25,9 +25,11 @@ const HEIGHT: usize = 1080;
 /// The workloads of `bench.c` and their frame sizes: `WIDTH`×`HEIGHT` but for the gears,
 /// measured at glxgears' 300×300 and at 1024×768, from display lists and in immediate
 /// mode.
-const WORKLOADS: [Workload; 11] = [
+const WORKLOADS: [Workload; 13] = [
     Workload::full("fill"),
     Workload::full("blend"),
+    Workload::full("textured"),
+    Workload::full("floor"),
     Workload::full("clear"),
     Workload::full("lit"),
     Workload::full("small"),
