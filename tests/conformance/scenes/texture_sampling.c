@@ -270,6 +270,40 @@ SCENE(texsample_mip_lod_clamp, "texture sampling", 4, 0.0, 0) {
     log_error("end");
 }
 
+/* The filter within a level: a 64 x 64 texture whose level 0 is flat grey and whose
+ * levels 1 to 5 hold distinct texels (blue alternating like a checkerboard), on
+ * 32 x 32 quads (λ = 1: level 1 at one texel per pixel), the texel coordinates offset
+ * by a quarter texel so that NEAREST and LINEAR differ (LINEAR mixes 3:1). Columns:
+ * NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR,
+ * LINEAR_MIPMAP_LINEAR. Top row at λ = 1, bottom row with a bias of 0.25 (λ = 1.25:
+ * the *_MIPMAP_LINEAR filters take a quarter of level 2). */
+SCENE(texsample_mip_texel_filter, "texture sampling", 4, 0.0, 0) {
+    static const GLenum mins[4] = {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
+                                   GL_LINEAR_MIPMAP_LINEAR};
+    static const GLubyte grey[4] = {128, 128, 128, 255};
+    static GLubyte pixels[32 * 32 * 4];
+    begin_scene();
+    glBindTexture(GL_TEXTURE_2D, 1);
+    flat_level(GL_TEXTURE_2D, 0, 64, 64, grey);
+    for (int level = 1; level <= 6; level++) {
+        int size = 64 >> level;
+        for (int j = 0; j < size; j++)
+            for (int i = 0; i < size; i++)
+                distinct_texel(i, j, size, size, pixels + (j * size + i) * 4);
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    }
+    const float q = 0.25f / 32.0f;
+    for (int row = 0; row < 2; row++) {
+        glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, row ? 0.25f : 0.0f);
+        for (int f = 0; f < 4; f++) {
+            filters(GL_TEXTURE_2D, mins[f], GL_NEAREST);
+            float x = (float)(f * 32), y = (float)(76 - row * 56);
+            tex_quad(x, y, x + 32, y + 32, q, q, 1 + q, 1 + q);
+        }
+    }
+    log_error("end");
+}
+
 /* A camera at the origin looking down -z, tilted 20 degrees down, at a floor y = -1
  * from z = -0.9 to z = -40, its texture repeated 6 times across and 20 times along. */
 static void receding_floor(void) {
