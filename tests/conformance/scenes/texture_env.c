@@ -173,10 +173,10 @@ SCENE(texenv_combine_alpha_functions, "texture env", 2, 0.0, 0) {
 
 /* Operands: REPLACE of Arg0 with SRC_COLOR, ONE_MINUS_SRC_COLOR, SRC_ALPHA,
  * ONE_MINUS_SRC_ALPHA (rows in that order) for the sources TEXTURE, PRIMARY_COLOR and
- * CONSTANT (three column groups: the texture's strip, then two quads 36 wide); the
- * alpha operand SRC_ALPHA on odd rows, ONE_MINUS_SRC_ALPHA on even ones. Then
- * MODULATE(TEXTURE, ONE_MINUS PRIMARY_COLOR) and MODULATE(TEXTURE alpha as colour,
- * CONSTANT). */
+ * CONSTANT (three column groups: the texture's strip at 14 pixels per texel, then
+ * two quads at 7); the alpha operand SRC_ALPHA on odd rows, ONE_MINUS_SRC_ALPHA on
+ * even ones. Then MODULATE(TEXTURE, ONE_MINUS PRIMARY_COLOR) and MODULATE(TEXTURE
+ * alpha as colour, CONSTANT). */
 SCENE(texenv_combine_operands, "texture env", 2, 0.0, 0) {
     static const GLenum operands[4] = {GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA};
     begin_scene();
@@ -190,10 +190,10 @@ SCENE(texenv_combine_operands, "texture env", 2, 0.0, 0) {
         tex_quad(2, (float)y, 58, (float)(y + 14), 0, 0, 1, 1);
         rgb_arg(0, GL_PRIMARY_COLOR, operands[o]);
         alpha_arg(0, GL_PRIMARY_COLOR, o % 2 ? GL_SRC_ALPHA : GL_ONE_MINUS_SRC_ALPHA);
-        tex_quad(62, (float)y, 92, (float)(y + 14), 0, 0, 1, 1);
+        tex_quad(62, (float)y, 90, (float)(y + 14), 0, 0, 1, 1);
         rgb_arg(0, GL_CONSTANT, operands[o]);
         alpha_arg(0, GL_CONSTANT, o % 2 ? GL_SRC_ALPHA : GL_ONE_MINUS_SRC_ALPHA);
-        tex_quad(96, (float)y, 126, (float)(y + 14), 0, 0, 1, 1);
+        tex_quad(96, (float)y, 124, (float)(y + 14), 0, 0, 1, 1);
     }
     combine(GL_MODULATE, GL_MODULATE);
     rgb_arg(0, GL_TEXTURE, GL_SRC_COLOR);

@@ -486,9 +486,9 @@ SCENE(textarget_point_sprites, "texture targets", 1, 1.0, 1) {
 }
 
 /* Lines with the 8-texel 1D texture, NEAREST: horizontal and vertical lines with s over
- * [0, 1] (14 pixels per texel), two diagonals, a 3-pixel wide line, and a block of
+ * [0, 1] (14 and 7 pixels per texel), two diagonals, a 3-pixel wide line, and a block of
  * horizontal lines fogged (GL_FOG_COORD, LINEAR from 0 to 10, towards a dark blue) from
- * none at the left to 0.9 at the right: the texture is applied before fog. */
+ * none at the left to 0.9 at the right (10 pixels per texel): the texture is applied before fog. */
 SCENE(textarget_lines_1d, "texture targets", 1, 1.0, 1) {
     begin_scene();
     glEnable(GL_TEXTURE_1D);
@@ -540,7 +540,7 @@ SCENE(textarget_lines_1d, "texture targets", 1, 1.0, 1) {
         glVertex2f(40, 10.5f + k * 2);
         glFogCoordf(9);
         glTexCoord1f(1);
-        glVertex2f(124, 10.5f + k * 2);
+        glVertex2f(120, 10.5f + k * 2);
     }
     glEnd();
     log_error("end");
