@@ -44,7 +44,8 @@ fn bricks(size: usize) -> Vec<u8> {
             let mortar = y % brick_h < 2 || shifted % brick_w < 2;
             // A little variation per brick, so the mipmaps have something to average.
             let tint = ((shifted / brick_w * 7 + row * 3) % 5) as u8 * 8;
-            image.extend_from_slice(if mortar { &[200, 195, 185, 255] } else { &[150 + tint, 60 + tint / 2, 40, 255] });
+            let texel = if mortar { [200, 195, 185, 255] } else { [150 + tint, 60 + tint / 2, 40, 255] };
+            image.extend_from_slice(&texel);
         }
     }
     image

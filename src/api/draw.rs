@@ -117,6 +117,7 @@ impl Gl {
             polygon: self.polygon_setup(),
             line: self.line_style(),
             point: self.point_style(),
+            point_sprite: self.point_sprite(),
         }
     }
 

@@ -23,7 +23,7 @@ use crate::enums as gl;
 use crate::error::{GlError, GlResult};
 use crate::objects::list::Command;
 use crate::pipeline::raster::line::{LineStyle, Stipple};
-use crate::pipeline::raster::point::{self, PointStyle};
+use crate::pipeline::raster::point::{self, PointSprite, PointStyle};
 use crate::pipeline::vertex::PointAttenuation;
 use crate::state::Cap;
 use crate::state::line_point::{
@@ -263,6 +263,18 @@ impl Gl {
             let size = if p.size < p.size_min { p.size_min } else { p.size.min(p.size_max) };
             PointStyle::Width(point::width_of(size))
         }
+    }
+
+    /// Point sprite coordinate replacement (GL 2.1 §3.3.1): with `GL_POINT_SPRITE`
+    /// enabled, the units whose `GL_COORD_REPLACE` is set.
+    pub(crate) fn point_sprite(&self) -> Option<PointSprite> {
+        if !self.state.enables.get(Cap::PointSprite) {
+            return None;
+        }
+        let units = self.state.textures.units.iter().enumerate();
+        let units = units.filter(|(_, u)| u.env.coord_replace).fold(0u8, |bits, (i, _)| bits | 1 << i);
+        let upper_left = self.state.point.sprite_coord_origin == SpriteCoordOrigin::UpperLeft;
+        (units != 0).then_some(PointSprite { units, upper_left })
     }
 
     /// The vertex stage's point size derivation, when sizes are attenuated.

@@ -76,6 +76,8 @@ pub struct RasterState {
     pub varying_count: usize,
     pub line: raster::line::LineStyle,
     pub point: raster::point::PointStyle,
+    /// Point sprite coordinates (§3.3.1), when `GL_POINT_SPRITE` replaces any.
+    pub point_sprite: Option<raster::point::PointSprite>,
     /// The polygon stipple (rows bottom-up, bit x = column x), applied to filled
     /// triangles only (§3.5.2; set-up's LINE and POINT modes are not stippled, as Mesa).
     pub polygon_stipple: Option<[u32; STIPPLE_SIZE]>,
@@ -201,7 +203,7 @@ pub fn line(
 }
 
 /// Rasterizes a point into `target`: its texture coordinates are the same over it, so
-/// their derivatives are 0.
+/// their derivatives are 0, unless point sprites replace them (§3.3.1).
 pub fn point(
     state: &RasterState,
     v: &WindowVertex,
@@ -209,8 +211,23 @@ pub fn point(
     bounds: PixelRect,
     target: &mut RenderTarget,
 ) {
-    let derivatives = TexDerivatives::default();
-    point_fragments(state, v, front, bounds, |f| fragment::process(target, &state.fragment, f, &derivatives));
+    let fs = &state.fragment;
+    match state.point_sprite.filter(|_| fs.texturing.is_some()) {
+        None => {
+            let derivatives = TexDerivatives::default();
+            point_fragments(state, v, front, bounds, |f| fragment::process(target, fs, f, &derivatives));
+        }
+        Some(sprite) => {
+            let size = raster::point::width_in(v, &state.point) as f32;
+            let (ddx, ddy) = sprite.derivatives(size);
+            let derivatives = TexDerivatives { ddx, ddy };
+            point_fragments(state, v, front, bounds, |f| {
+                let mut f = *f;
+                sprite.apply(&mut f, v.x, v.y, size);
+                fragment::process(target, fs, &f, &derivatives)
+            });
+        }
+    }
 }
 
 /// The reference back end: every primitive is rasterized as it arrives.

@@ -38,6 +38,7 @@ pub struct DrawState {
     /// Line width and stipple; point size (GL 2.1 §3.3–3.4).
     pub line: raster::line::LineStyle,
     pub point: raster::point::PointStyle,
+    pub point_sprite: Option<raster::point::PointSprite>,
 }
 
 impl DrawState {
@@ -49,6 +50,7 @@ impl DrawState {
             varying_count: self.varying_count,
             line: self.line,
             point: self.point,
+            point_sprite: self.point_sprite,
             polygon_stipple: self.polygon.stipple,
             bounds: self.bounds,
         }

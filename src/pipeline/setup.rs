@@ -460,6 +460,7 @@ mod tests {
             varying_count: 0,
             line: raster::line::LineStyle::default(),
             point: raster::point::PointStyle::default(),
+            point_sprite: None,
             polygon_stipple: setup.stipple,
             bounds: PixelRect { x0: 0, y0: 0, x1: 64, y1: 64 },
         };

@@ -18,7 +18,13 @@
 //! outside `bounds` are dropped.
 //!
 //! `GL_POINT_SMOOTH` is accepted and stored, and points are drawn aliased (a documented
-//! fallback: no coverage → alpha). Point sprites arrive with texturing.
+//! fallback: no coverage → alpha).
+//!
+//! **Point sprites** (§3.3.1, `GL_POINT_SPRITE`): the same squares, and each texture
+//! unit with `GL_COORD_REPLACE` has its coordinates replaced per fragment by
+//! s = ½ + (x_f + ½ − x_w)/size and t = ½ ± (y_f + ½ − y_w)/size, r = 0, q = 1
+//! ([`PointSprite`]; + with `GL_POINT_SPRITE_COORD_ORIGIN` LOWER_LEFT, − with
+//! UPPER_LEFT), size the point's width.
 //!
 //! [`GL_POINT_SIZE_MIN`]: crate::enums::POINT_SIZE_MIN
 //! [`GL_POINT_SIZE_MAX`]: crate::enums::POINT_SIZE_MAX
@@ -47,6 +53,53 @@ impl Default for PointStyle {
     }
 }
 
+/// Point sprite coordinate replacement of a draw (§3.3.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PointSprite {
+    /// Bit u set: unit u's coordinates are replaced (`GL_COORD_REPLACE`).
+    pub units: u8,
+    /// `GL_POINT_SPRITE_COORD_ORIGIN` is UPPER_LEFT (t = 0 at the top).
+    pub upper_left: bool,
+}
+
+impl PointSprite {
+    /// The direction t runs in y.
+    fn t_sign(&self) -> f32 {
+        if self.upper_left { -1.0 } else { 1.0 }
+    }
+
+    /// Replaces the replaced units' coordinates of fragment `f` of a point at window
+    /// (x, y) of width `size`.
+    #[inline]
+    pub fn apply(&self, f: &mut Fragment, x: f32, y: f32, size: f32) {
+        let s = 0.5 + (f.x as f32 + 0.5 - x) / size;
+        let t = 0.5 + self.t_sign() * (f.y as f32 + 0.5 - y) / size;
+        for unit in (0..8).filter(|u| self.units & (1 << u) != 0) {
+            let at = slot::TEXCOORD0 + 4 * unit;
+            f.varyings[at..at + 4].copy_from_slice(&[s, t, 0.0, 1.0]);
+        }
+    }
+
+    /// The replaced coordinates' derivatives along x and y (s and t step 1/size per
+    /// pixel), per unit, for λ.
+    pub fn derivatives(&self, size: f32) -> ([[f32; 3]; 8], [[f32; 3]; 8]) {
+        let (mut ddx, mut ddy) = ([[0.0; 3]; 8], [[0.0; 3]; 8]);
+        for unit in (0..8).filter(|u| self.units & (1 << u) != 0) {
+            ddx[unit] = [1.0 / size, 0.0, 0.0];
+            ddy[unit] = [0.0, self.t_sign() / size, 0.0];
+        }
+        (ddx, ddy)
+    }
+}
+
+/// The width a point of `v` is drawn with in `style`.
+pub fn width_in(v: &WindowVertex, style: &PointStyle) -> u32 {
+    match *style {
+        PointStyle::Width(w) => w.max(1),
+        PointStyle::PerVertex => width_of(v.varyings[slot::POINT_SIZE]),
+    }
+}
+
 /// The width a point of `size` is drawn with.
 pub fn width_of(size: f32) -> u32 {
     if size.is_nan() {
@@ -68,10 +121,7 @@ pub fn rasterize_styled(
     bounds: PixelRect,
     mut emit: impl FnMut(&Fragment),
 ) {
-    let w = match *style {
-        PointStyle::Width(w) => w.max(1),
-        PointStyle::PerVertex => width_of(v.varyings[slot::POINT_SIZE]),
-    } as i64;
+    let w = width_in(v, style) as i64;
     if !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }
