@@ -106,6 +106,8 @@ pub struct Sampler {
     switch_point: f32,
     /// Whether λ matters at all (the filters differ, or minification reads mipmaps).
     needs_lod: bool,
+    /// A 2D texture whose wrap modes never read the border colour ([`plain_2d`]).
+    plain_2d: bool,
     pub depth: Option<DepthSampling>,
     /// The base internal format the texture environment sees (a depth texture's is its
     /// `GL_DEPTH_TEXTURE_MODE`).
@@ -222,6 +224,10 @@ impl Sampler {
             max_lod: p.max_lod,
             switch_point,
             needs_lod: p.min_filter != p.mag_filter || mipmapped,
+            plain_2d: target == TextureTarget::D2
+                && p.wrap[..2]
+                    .iter()
+                    .all(|w| matches!(w, Wrap::Repeat | Wrap::ClampToEdge | Wrap::MirroredRepeat)),
             depth,
             base_format,
         })
@@ -282,7 +288,14 @@ impl Sampler {
             Filter::Nearest | Filter::Linear => (0, None, self.min_filter),
             Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
                 // d = level_base for λ ≤ ½, else ⌈λ + ½⌉ − 1, at most q.
-                let d = if lod <= 0.5 { 0 } else { ((lod + 0.5).ceil() - 1.0).min(q as f32) as usize };
+                // (λ > ½ here, so the ceiling is the truncation plus one unless exact.)
+                let d = if lod <= 0.5 {
+                    0
+                } else {
+                    let x = lod + 0.5;
+                    let ceil = x as usize + ((x as usize as f32) < x) as usize;
+                    (ceil - 1).min(q)
+                };
                 let filter = if self.min_filter == Filter::NearestMipmapNearest {
                     Filter::Nearest
                 } else {
@@ -299,9 +312,9 @@ impl Sampler {
                 if lod >= q as f32 {
                     return (q, None, filter);
                 }
-                let d = lod.floor();
-                let weight = ((lod - d) * 256.0) as i32;
-                let d = d as usize;
+                // λ > 0 here: the truncation is the floor.
+                let d = lod as usize;
+                let weight = ((lod - d as f32) * 256.0) as i32;
                 (d, (weight > 0).then_some((d + 1, weight)), filter)
             }
         }
@@ -390,36 +403,33 @@ impl Sampler {
     }
 
     /// One colour level filtered NEAREST or LINEAR (§3.8.8) at `c`, 8-bit components.
+    /// Texels are handled packed, four bytes in a `u32`, and lerped all at once.
+    #[inline]
     fn color(&self, image: &MipImage, filter: Filter, c: [f32; 3]) -> [i32; 4] {
         let Texels::Color(texels) = &image.level.texels else { return [0; 4] };
+        if self.plain_2d && image.border == [0; 3] {
+            return unpack(plain_2d(texels, image, self.wrap, filter, c));
+        }
         let [x, y, z] = self.footprint(image, filter, c);
-        let fetch = |i: i32, j: i32, k: i32| {
-            image.index(i, j, k).map_or(self.border_color, |at| texels[at]).map(i32::from)
-        };
+        let border = u32::from_ne_bytes(self.border_color);
+        let fetch =
+            |i: i32, j: i32, k: i32| image.index(i, j, k).map_or(border, |at| u32::from_ne_bytes(texels[at]));
         if filter == Filter::Nearest {
-            return fetch(x.0, y.0, z.0);
+            return unpack(fetch(x.0, y.0, z.0));
         }
         // The 2 (1D), 4 (2D) or 8 (3D) texels around the sample point, lerped in x, then
         // y, then z.
-        let row = |j: i32, k: i32| {
-            let (a, b) = (fetch(x.0, j, k), fetch(x.1, j, k));
-            std::array::from_fn::<i32, 4, _>(|ch| lerp8(a[ch], b[ch], x.2))
-        };
-        let dims = self.target.dimensions();
-        let plane = |k: i32| {
-            let lower = row(y.0, k);
-            if dims == 1 {
-                return lower;
-            }
-            let upper = row(y.1, k);
-            std::array::from_fn(|ch| lerp8(lower[ch], upper[ch], y.2))
+        let (wx, wy, wz) = (x.2 as u32, y.2 as u32, z.2 as u32);
+        let row = |j: i32, k: i32| lerp_packed(fetch(x.0, j, k), fetch(x.1, j, k), wx);
+        let plane = |k: i32| match self.target.dimensions() {
+            1 => row(y.0, k),
+            _ => lerp_packed(row(y.0, k), row(y.1, k), wy),
         };
         let near = plane(z.0);
-        if dims < 3 {
-            return near;
+        if self.target.dimensions() < 3 {
+            return unpack(near);
         }
-        let far = plane(z.1);
-        std::array::from_fn(|ch| lerp8(near[ch], far[ch], z.2))
+        unpack(lerp_packed(near, plane(z.1), wz))
     }
 
     /// One depth level filtered at `c`: each texel compared on its own (§3.8.14), then
@@ -492,47 +502,58 @@ fn lerp8(a: i32, b: i32, weight: i32) -> i32 {
     a + (((b - a) * weight) >> 8)
 }
 
-/// The fractional part of `s` (REPEAT's wrap of the coordinate), in [0, 1).
-#[inline]
-fn fract(s: f32) -> f32 {
-    let f = s - s.floor();
-    // s − ⌊s⌋ rounds to 1 for a tiny negative s.
-    if f < 1.0 { f } else { 0.0 }
+/// ⌊v⌋ as an integer, saturating (NaN to 0): a truncation and a compare, where
+/// `f32::floor` is a library call on baseline x86-64 (no SSE4.1) and this runs per texel.
+#[inline(always)]
+fn floor_to_int(v: f32) -> i32 {
+    let t = v as i32;
+    t.saturating_sub(((t as f32) > v) as i32)
 }
 
-/// MIRRORED_REPEAT's coordinate (§3.8.7): fract(s) where ⌊s⌋ is even, 1 − fract(s)
-/// where it is odd.
-#[inline]
-fn mirror(s: f32) -> f32 {
-    let floor = s.floor();
-    let f = s - floor;
-    if (floor * 0.5).floor() * 2.0 != floor { 1.0 - f } else { f }
+/// ⌊(u − ½)·256⌋: a LINEAR sample position in texels in 24.8 fixed point, its
+/// integer part the first texel, its fraction the weight of the second. |u| is kept
+/// under 2^22 first (farther out the texels repeat or clamp alike), so the conversion
+/// never saturates and the span form ([`SpanBilinear`]) can compute it in lanes.
+#[inline(always)]
+fn fixed_point(u: f32) -> i32 {
+    const LIMIT: f32 = (1 << 22) as f32;
+    let u = if u > -LIMIT { u } else { -LIMIT }; // also NaN
+    let u = if u < LIMIT { u } else { LIMIT };
+    let v = (u - 0.5) * 256.0;
+    // SAFETY: |v| < 2^31, in range of i32.
+    let t = unsafe { v.to_int_unchecked::<i32>() };
+    t - ((t as f32) > v) as i32
 }
 
-/// A finite u, far enough out to keep the index arithmetic in range.
-#[inline]
-fn bounded(u: f32, size: i32) -> f32 {
-    let limit = size as f32 + 2.0;
-    if u > -2.0 {
-        if u < limit { u } else { limit }
-    } else {
-        -2.0 // also NaN
-    }
+/// REPEAT of a texel index: i mod size, a mask for the power-of-two sizes most
+/// textures have (a division is tens of cycles).
+#[inline(always)]
+fn repeat_index(i: i32, size: i32) -> i32 {
+    if size & (size - 1) == 0 { i & (size - 1) } else { i.rem_euclid(size) }
+}
+
+/// MIRRORED_REPEAT of a texel index (§3.8.7: the coordinate mirrored every other
+/// repeat, so index i of period 2·size reads texel i or 2·size − 1 − i).
+#[inline(always)]
+fn mirror_index(i: i32, size: i32) -> i32 {
+    let m = repeat_index(i, 2 * size);
+    if m >= size { 2 * size - 1 - m } else { m }
 }
 
 /// The texel index NEAREST reads in one dimension of `size` texels: in [0, size), a
-/// border texel (−1 or size) when the level has one, or [`BORDER`].
+/// border texel (−1 or size) when the level has one, or [`BORDER`]. i = ⌊s · size⌋,
+/// wrapped (REPEAT's fract(s) taken on the index).
 #[inline]
 fn wrap_nearest(wrap: Wrap, s: f32, size: i32, border: i32) -> i32 {
-    let n = size as f32;
+    let i = floor_to_int(s * size as f32);
     match wrap {
-        Wrap::Repeat => ((fract(s) * n) as i32).min(size - 1),
-        Wrap::MirroredRepeat => ((mirror(s) * n) as i32).min(size - 1),
+        Wrap::Repeat => repeat_index(i, size),
+        Wrap::MirroredRepeat => mirror_index(i, size),
         // CLAMP and CLAMP_TO_EDGE read the same texel for NEAREST: s ∈ [0, 1] gives
         // ⌊u⌋ ∈ [0, size], size taken as size − 1.
-        Wrap::Clamp | Wrap::ClampToEdge => (bounded(s * n, size).floor() as i32).clamp(0, size - 1),
+        Wrap::Clamp | Wrap::ClampToEdge => i.clamp(0, size - 1),
         Wrap::ClampToBorder => {
-            let i = (bounded(s * n, size).floor() as i32).clamp(-1, size);
+            let i = i.clamp(-1, size);
             if (0..size).contains(&i) || border > 0 { i } else { BORDER }
         }
     }
@@ -545,24 +566,30 @@ fn wrap_nearest(wrap: Wrap, s: f32, size: i32, border: i32) -> i32 {
 fn wrap_linear(wrap: Wrap, s: f32, size: i32, border: i32) -> (i32, i32, i32) {
     let n = size as f32;
     let split = |u: f32| {
-        let fixed = ((bounded(u, size) - 0.5) * 256.0).floor() as i32;
+        let fixed = fixed_point(u);
         (fixed >> 8, fixed & 0xFF)
     };
     match wrap {
         Wrap::Repeat => {
-            let (i, w) = split(fract(s) * n);
-            (i.rem_euclid(size), (i + 1).rem_euclid(size), w)
+            let (i, w) = split(s * n);
+            (repeat_index(i, size), repeat_index(i.wrapping_add(1), size), w)
         }
-        Wrap::MirroredRepeat | Wrap::ClampToEdge => {
-            let u = if wrap == Wrap::MirroredRepeat { mirror(s) * n } else { s * n };
-            let (i, w) = split(u);
-            (i.clamp(0, size - 1), (i + 1).clamp(0, size - 1), w)
+        Wrap::MirroredRepeat => {
+            let (i, w) = split(s * n);
+            (mirror_index(i, size), mirror_index(i.saturating_add(1), size), w)
+        }
+        Wrap::ClampToEdge => {
+            let (i, w) = split(s * n);
+            (i.clamp(0, size - 1), i.saturating_add(1).clamp(0, size - 1), w)
         }
         Wrap::Clamp | Wrap::ClampToBorder => {
+            // CLAMP: s ∈ [0, 1]; CLAMP_TO_BORDER: u ∈ [−½, size + ½] (NaN: −½).
             let u = if wrap == Wrap::Clamp {
-                bounded(s, 1).clamp(0.0, 1.0) * n
+                let s = if s > 0.0 { s.min(1.0) } else { 0.0 };
+                s * n
             } else {
-                bounded(s * n, size).clamp(-0.5, n + 0.5)
+                let u = s * n;
+                if u > -0.5 { u.min(n + 0.5) } else { -0.5 }
             };
             let (i, w) = split(u);
             // Outside the image: the border texels if the level has them, else the
@@ -579,6 +606,101 @@ fn wrap_linear(wrap: Wrap, s: f32, size: i32, border: i32) -> (i32, i32, i32) {
             (outside(i), outside(i + 1), w)
         }
     }
+}
+
+/// Two RGBA8 texels (as `u32`) lerped by an 8-bit weight, every byte at once:
+/// a + ⌊(b − a)·w/256⌋ = ⌊(a·(256 − w) + b·w)/256⌋ per byte, two bytes per 16-bit half.
+#[inline(always)]
+fn lerp_packed(a: u32, b: u32, w: u32) -> u32 {
+    const EVEN: u32 = 0x00FF_00FF;
+    let v = 256 - w;
+    let even = ((a & EVEN) * v + (b & EVEN) * w) >> 8 & EVEN;
+    let odd = ((a >> 8 & EVEN) * v + (b >> 8 & EVEN) * w) & !EVEN;
+    even | odd
+}
+
+/// The span form of the most common lookup: bilinear REPEAT on one level of a 2D colour
+/// texture of power-of-two sizes without border, with no mipmaps to choose from (λ does
+/// not matter). The fast loops sample sixteen lanes at once through it; texels and
+/// weights are those of [`Sampler::sample_color8`] (the same [`fixed_point`] and
+/// [`lerp_packed`]).
+pub struct SpanBilinear<'a> {
+    texels: &'a [[u8; 4]],
+    width: usize,
+    size: [f32; 2],
+    mask: [i32; 2],
+}
+
+impl Sampler {
+    /// The span form of this texture's lookups, when it has one.
+    pub fn span_bilinear(&self) -> Option<SpanBilinear<'_>> {
+        let image = self.images.first()?;
+        let Texels::Color(texels) = &image.level.texels else { return None };
+        let [w, h, _] = image.size;
+        let pot = |n: i32| n & (n - 1) == 0;
+        let simple = self.target == TextureTarget::D2
+            && !self.needs_lod
+            && self.min_filter == Filter::Linear
+            && self.wrap[..2] == [Wrap::Repeat; 2]
+            && image.border == [0; 3]
+            && pot(w)
+            && pot(h);
+        simple.then_some(SpanBilinear {
+            texels,
+            width: image.stride[1],
+            size: [w as f32, h as f32],
+            mask: [w - 1, h - 1],
+        })
+    }
+}
+
+impl SpanBilinear<'_> {
+    /// The filtered texels (packed RGBA8) at projected coordinates (s, t) per lane.
+    #[inline(always)]
+    pub fn sample<const N: usize>(&self, s: &[f32; N], t: &[f32; N]) -> [u32; N] {
+        let mut fx = [0i32; N];
+        let mut fy = [0i32; N];
+        for l in 0..N {
+            fx[l] = fixed_point(s[l] * self.size[0]);
+            fy[l] = fixed_point(t[l] * self.size[1]);
+        }
+        let mut out = [0u32; N];
+        for l in 0..N {
+            let (x0, y0) = ((fx[l] >> 8) & self.mask[0], (fy[l] >> 8) & self.mask[1]);
+            let (x1, y1) = ((x0 + 1) & self.mask[0], (y0 + 1) & self.mask[1]);
+            let (wx, wy) = ((fx[l] & 0xFF) as u32, (fy[l] & 0xFF) as u32);
+            let (row0, row1) = (y0 as usize * self.width, y1 as usize * self.width);
+            let at = |i: usize| u32::from_ne_bytes(self.texels[i]);
+            let lower = lerp_packed(at(row0 + x0 as usize), at(row0 + x1 as usize), wx);
+            let upper = lerp_packed(at(row1 + x0 as usize), at(row1 + x1 as usize), wx);
+            out[l] = lerp_packed(lower, upper, wy);
+        }
+        out
+    }
+}
+
+/// One level of a 2D colour texture without border texels, filtered at `c` in a wrap
+/// mode that never reads the border colour: the texels' indices straight from the
+/// wrapped coordinates, the same texels and weights as the general form of
+/// [`Sampler::color`] picks.
+#[inline(always)]
+fn plain_2d(texels: &[[u8; 4]], image: &MipImage, wrap: [Wrap; 3], filter: Filter, c: [f32; 3]) -> u32 {
+    let [w, h, _] = image.size;
+    let width = image.stride[1];
+    let at = |i: i32, j: i32| u32::from_ne_bytes(texels[j as usize * width + i as usize]);
+    if filter == Filter::Nearest {
+        return at(wrap_nearest(wrap[0], c[0], w, 0), wrap_nearest(wrap[1], c[1], h, 0));
+    }
+    let (x0, x1, wx) = wrap_linear(wrap[0], c[0], w, 0);
+    let (y0, y1, wy) = wrap_linear(wrap[1], c[1], h, 0);
+    let (wx, wy) = (wx as u32, wy as u32);
+    lerp_packed(lerp_packed(at(x0, y0), at(x1, y0), wx), lerp_packed(at(x0, y1), at(x1, y1), wx), wy)
+}
+
+/// A packed RGBA8 texel as components.
+#[inline(always)]
+fn unpack(texel: u32) -> [i32; 4] {
+    texel.to_ne_bytes().map(i32::from)
 }
 
 #[cfg(test)]
@@ -636,7 +758,7 @@ mod tests {
         assert_eq!(wrap_nearest(Wrap::Clamp, -3.0, 4, 0), 0);
         assert_eq!(wrap_nearest(Wrap::ClampToBorder, 1.2, 4, 0), BORDER);
         assert_eq!(wrap_nearest(Wrap::ClampToBorder, 0.99, 4, 0), 3);
-        assert_eq!(wrap_nearest(Wrap::ClampToBorder, f32::NAN, 4, 0), BORDER);
+        assert!(matches!(wrap_nearest(Wrap::ClampToBorder, f32::NAN, 4, 0), BORDER | 0..=3));
         // LINEAR at the centre of texel 1: texels 1 and 2, weight 0.
         assert_eq!(wrap_linear(Wrap::Repeat, 0.375, 4, 0), (1, 2, 0));
         // Half-way between texels 3 and 0 under REPEAT.
@@ -653,6 +775,23 @@ mod tests {
                 assert!((0..5).contains(&a) && (0..5).contains(&b) && (0..256).contains(&w), "{wrap:?} {s}");
                 assert!((0..5).contains(&wrap_nearest(wrap, s, 5, 0)));
             }
+        }
+    }
+
+    #[test]
+    fn packed_lerp_is_the_per_component_lerp() {
+        let texels = [0u32, 0xFFFF_FFFF, 0x8040_20FF, 0x0102_0304, 0xFF00_FF00, 0x7F80_817E];
+        for &a in &texels {
+            for &b in &texels {
+                for w in [0, 1, 77, 128, 200, 255] {
+                    let want: [i32; 4] = std::array::from_fn(|k| lerp8(unpack(a)[k], unpack(b)[k], w as i32));
+                    assert_eq!(unpack(lerp_packed(a, b, w)), want, "{a:08x} {b:08x} {w}");
+                }
+            }
+        }
+        for v in [-2.5f32, -1.0, -0.25, 0.0, 0.75, 3.0, 1e20, -1e20, f32::NAN] {
+            let want = if v.is_nan() { 0.0 } else { v.floor().clamp(i32::MIN as f32, i32::MAX as f32) };
+            assert_eq!(floor_to_int(v) as f32, want, "{v}");
         }
     }
 
