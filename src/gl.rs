@@ -1423,6 +1423,41 @@ texture_vectors! {
     GetTexEnvfv(GLfloat) = get_tex_envfv, tex_env_len, "glGetTexEnvfv", mut;
 }
 
+// ---- Texture coordinate generation (GL 2.1 §2.12.4, §6.1.3) -------------------------------
+
+commands! {
+    fn TexGeni(coord: GLenum, pname: GLenum, param: GLint) = tex_geni;
+    fn TexGenf(coord: GLenum, pname: GLenum, param: GLfloat) = tex_genf;
+    fn TexGend(coord: GLenum, pname: GLenum, param: GLdouble) = tex_gend;
+}
+
+/// The `glTexGen*v` setters and getters: `params` holds as many values as `pname` has
+/// (four for the planes, one for the mode).
+macro_rules! texgen_vectors {
+    ($($name:ident($ty:ty) = $method:ident, $call:literal, $($mutability:ident)?;)*) => {$(
+        #[doc = concat!("`", $call, "` on the current context.")]
+        ///
+        /// # Safety
+        /// `params` must be null or valid for as many reads (writes, for a getter) as
+        /// `pname` has values.
+        pub unsafe fn $name(coord: GLenum, pname: GLenum, params: texture_vectors!(@ptr $ty $(, $mutability)?)) {
+            current(|gl| match unsafe { texture_vectors!(@slice params, crate::Gl::tex_gen_len(pname) $(, $mutability)?) } {
+                Some(values) => gl.$method(coord, pname, values),
+                None => null_pointer(gl, $call, "params"),
+            })
+        }
+    )*};
+}
+
+texgen_vectors! {
+    TexGeniv(GLint) = tex_geniv, "glTexGeniv", ;
+    TexGenfv(GLfloat) = tex_genfv, "glTexGenfv", ;
+    TexGendv(GLdouble) = tex_gendv, "glTexGendv", ;
+    GetTexGeniv(GLint) = get_tex_geniv, "glGetTexGeniv", mut;
+    GetTexGenfv(GLfloat) = get_tex_genfv, "glGetTexGenfv", mut;
+    GetTexGendv(GLdouble) = get_tex_gendv, "glGetTexGendv", mut;
+}
+
 /// `glGetTexLevelParameteriv` on the current context.
 ///
 /// # Safety

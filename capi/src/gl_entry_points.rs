@@ -498,6 +498,15 @@ exports! {
     fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) => gl::TexEnvfv;
     fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) => gl::GetTexEnviv;
     fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) => gl::GetTexEnvfv;
+    fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) => gl::TexGeni;
+    fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) => gl::TexGenf;
+    fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) => gl::TexGend;
+    fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) => gl::TexGeniv;
+    fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) => gl::TexGenfv;
+    fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) => gl::TexGendv;
+    fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) => gl::GetTexGeniv;
+    fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) => gl::GetTexGenfv;
+    fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) => gl::GetTexGendv;
     fn glCopyTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint) => gl::CopyTexImage1D;
     fn glCopyTexImage2D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei, border: GLint) => gl::CopyTexImage2D;
     fn glCopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) => gl::CopyTexSubImage1D;

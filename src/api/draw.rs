@@ -84,6 +84,7 @@ impl Gl {
             vertex: FixedFunctionVertex {
                 modelview_projection: projection * modelview,
                 texture_matrices: std::array::from_fn(|u| *s.matrices.texture[u].top()),
+                texgen: self.texgen(),
                 texture_units_used: 0,
                 normal_matrix: transform::normal_matrix(modelview),
                 normal_scaling,

@@ -777,6 +777,10 @@ impl Gl {
             &C::TexEnvi(t, p, v) => self.tex_envi(t, p, v),
             C::TexEnvfv(t, p, v) => self.tex_envfv(*t, *p, v),
             C::TexEnviv(t, p, v) => self.tex_enviv(*t, *p, v),
+            &C::TexGenf(c, p, v) => self.tex_genf(c, p, v),
+            &C::TexGeni(c, p, v) => self.tex_geni(c, p, v),
+            C::TexGenfv(c, p, v) => self.tex_genfv(*c, *p, v),
+            C::TexGeniv(c, p, v) => self.tex_geniv(*c, *p, v),
             C::TexImage(t) => {
                 let image = |gl: &mut Self, source| {
                     gl.tex_image_from(

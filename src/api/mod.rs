@@ -32,6 +32,7 @@ mod pixels;
 mod polygon_raster;
 mod raster_pos;
 mod readpixels;
+mod texgen;
 pub mod texture;
 
 pub use get::{StateValue, ValueKind};

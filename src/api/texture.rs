@@ -1845,7 +1845,7 @@ impl Gl {
                     lock(&object.data).params = params[target];
                 }
             }
-            self.state.textures.units[unit] = TextureUnit { bound, env: saved_unit.env };
+            self.state.textures.units[unit] = TextureUnit { bound, ..saved_unit };
         }
     }
 

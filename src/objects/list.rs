@@ -298,6 +298,11 @@ pub enum Command {
     TexEnvi(GLenum, GLenum, GLint),
     TexEnvfv(GLenum, GLenum, Box<[GLfloat]>),
     TexEnviv(GLenum, GLenum, Box<[GLint]>),
+    /// `glTexGen*` (§2.12.4); the double forms compile as the float forms.
+    TexGenf(GLenum, GLenum, GLfloat),
+    TexGeni(GLenum, GLenum, GLint),
+    TexGenfv(GLenum, GLenum, Box<[GLfloat]>),
+    TexGeniv(GLenum, GLenum, Box<[GLint]>),
     TexImage(Box<TexImageCommand>),
     TexSubImage(Box<TexSubImageCommand>),
     /// `glCopyTexImage1D/2D`: dims, target, level, internal format, x, y, width, height,

@@ -32,5 +32,6 @@ pub mod present;
 pub mod quad;
 pub mod raster;
 pub mod setup;
+pub mod texgen;
 pub mod vertex;
 pub mod viewport;

@@ -26,6 +26,7 @@
 //! trait user vertex programs will implement too (DESIGN.md, principle 5).
 
 use super::lighting::Lighting;
+use super::texgen::TexGen;
 use crate::state::current::CurrentState;
 use crate::state::enable::MAX_TEXTURE_UNITS;
 use glam::{Mat3, Mat4, Vec3, Vec4};
@@ -533,12 +534,15 @@ pub enum NormalScaling {
 }
 
 /// The fixed-function transform (GL 2.1 §2.11): position by projection × modelview,
-/// texture coordinates by each unit's texture matrix, colours lit (§2.14) or passed
-/// through.
+/// texture coordinates generated (§2.12.4) and transformed by each unit's texture
+/// matrix, colours lit (§2.14) or passed through.
 #[derive(Debug, Clone)]
 pub struct FixedFunctionVertex {
     pub modelview_projection: Mat4,
     pub texture_matrices: [Mat4; MAX_TEXTURE_UNITS],
+    /// Each unit's texture coordinate generation, `None` where no coordinate is
+    /// generated (§2.12.4).
+    pub texgen: [Option<TexGen>; MAX_TEXTURE_UNITS],
     /// How many texture units' coordinates the later stages use.
     pub texture_units_used: usize,
     /// The inverse transpose of the modelview's upper-left 3×3 (§2.11.3).
@@ -601,6 +605,44 @@ impl FixedFunctionVertex {
 }
 
 impl FixedFunctionVertex {
+    /// The eye normal texture generation reads: [`eye_normal`](Self::eye_normal), but
+    /// under `GL_NORMALIZE` a zero normal is NaN, as Mesa's reciprocal square root makes
+    /// it (lighting keeps 0).
+    fn texgen_normal(&self, normal: [f32; 3]) -> Vec3 {
+        match self.normal_scaling {
+            NormalScaling::Normalize => {
+                let n = self.normal_matrix * Vec3::from_array(normal);
+                // `normalize_or_zero`'s product for any other length, bit for bit.
+                n * n.length_recip()
+            }
+            _ => self.eye_normal(normal),
+        }
+    }
+
+    /// Unit `unit`'s texture coordinates of the vertex at `position` whose attribute is
+    /// `texcoord`: generated where enabled, then by the texture matrix (§2.12.4,
+    /// §2.11.2). `normal` gives the texgen normal when a coordinate reads it. Both shading
+    /// paths call this, so their results agree bit for bit.
+    #[inline]
+    fn texcoord(
+        &self,
+        unit: usize,
+        texcoord: [f32; 4],
+        position: Vec4,
+        normal: impl FnOnce() -> Vec3,
+    ) -> Vec4 {
+        let coords = match &self.texgen[unit] {
+            None => Vec4::from_array(texcoord),
+            Some(generation) => {
+                // W and 0 stand for what no coordinate reads.
+                let eye = if generation.reads_eye() { self.modelview * position } else { Vec4::W };
+                let normal = if generation.reads_normal() { normal() } else { Vec3::ZERO };
+                generation.apply(texcoord, position, eye, normal)
+            }
+        };
+        self.texture_matrices[unit] * coords
+    }
+
     /// The lit colours of `v` (GL 2.1 §2.14.1): the front face's into the colour slots,
     /// with two-sided lighting the back face's (back material, reversed normal) into the
     /// back slots.
@@ -698,11 +740,21 @@ impl VertexShader for FixedFunctionVertex {
             };
         }
         for unit in 0..self.texture_units_used {
-            let matrix = self.texture_matrices[unit];
             let coords = &input.texcoords[unit];
-            let uniform = coords.uniform().map(|t| matrix * Vec4::from_array(t));
-            for i in 0..input.len() {
-                let tc = uniform.unwrap_or_else(|| matrix * Vec4::from_array(coords.get(i)));
+            let Some(generation) = &self.texgen[unit] else {
+                let matrix = self.texture_matrices[unit];
+                let uniform = coords.uniform().map(|t| matrix * Vec4::from_array(t));
+                for i in 0..input.len() {
+                    let tc = uniform.unwrap_or_else(|| matrix * Vec4::from_array(coords.get(i)));
+                    out.varyings_mut(i)[slot::TEXCOORD0 + 4 * unit..][..4].copy_from_slice(&tc.to_array());
+                }
+                continue;
+            };
+            let uniform_normal =
+                input.normal.uniform().filter(|_| generation.reads_normal()).map(|n| self.texgen_normal(n));
+            for (i, &p) in input.positions.iter().enumerate() {
+                let normal = || uniform_normal.unwrap_or_else(|| self.texgen_normal(input.normal.get(i)));
+                let tc = self.texcoord(unit, coords.get(i), p, normal);
                 out.varyings_mut(i)[slot::TEXCOORD0 + 4 * unit..][..4].copy_from_slice(&tc.to_array());
             }
         }
@@ -733,7 +785,7 @@ impl VertexShader for FixedFunctionVertex {
             None => v.fog_coord,
         };
         for unit in 0..self.texture_units_used {
-            let tc = self.texture_matrices[unit] * Vec4::from_array(v.texcoords[unit]);
+            let tc = self.texcoord(unit, v.texcoords[unit], v.position, || self.texgen_normal(v.normal));
             varyings[slot::TEXCOORD0 + 4 * unit..][..4].copy_from_slice(&tc.to_array());
         }
         if let Some(attenuation) = &self.point_attenuation {
@@ -756,6 +808,7 @@ mod tests {
         FixedFunctionVertex {
             modelview_projection: modelview,
             texture_matrices: [Mat4::IDENTITY; MAX_TEXTURE_UNITS],
+            texgen: [None; MAX_TEXTURE_UNITS],
             texture_units_used: 0,
             normal_matrix: crate::transform::normal_matrix(modelview),
             normal_scaling: scaling,
@@ -946,6 +999,48 @@ mod tests {
         let points =
             FixedFunctionVertex { point_attenuation: Some(attenuation), fog_depth_row: None, ..base };
         assert_batch_matches(&points, &vertices);
+    }
+
+    #[test]
+    fn the_batch_path_generates_texture_coordinates_as_the_vertex_path() {
+        use super::super::texgen::GenFunc::*;
+        let modelview = Mat4::from_translation(Vec3::new(0.5, -1.0, -3.0)) * Mat4::from_rotation_x(0.4);
+        let texgen = [
+            TexGen::new([
+                Some(SphereMap),
+                Some(SphereMap),
+                Some(ObjectLinear(Vec4::new(1.0, 0.5, 0.0, 0.25))),
+                Some(EyeLinear(Vec4::new(0.0, 1.0, -1.0, 2.0))),
+            ]),
+            TexGen::new([Some(ReflectionMap), Some(NormalMap), Some(ReflectionMap), None]),
+            // Generation on a unit past `texture_units_used` is never read.
+            TexGen::new([Some(NormalMap), None, None, None]),
+        ];
+        let mut texture_matrices = [Mat4::IDENTITY; MAX_TEXTURE_UNITS];
+        texture_matrices[1] = Mat4::from_scale(Vec3::new(2.0, 0.5, 1.0)) * Mat4::from_rotation_z(0.3);
+        let vertices: Vec<ObjectVertex> = (0..9).map(object_vertex).collect();
+        let uniform: Vec<ObjectVertex> =
+            vertices.iter().map(|v| ObjectVertex { normal: [0.0, 0.6, 0.8], ..*v }).collect();
+        // A zero normal under GL_NORMALIZE and a vertex at the eye: NaN, the same NaN.
+        let mut degenerate = uniform.clone();
+        degenerate[0].normal = [0.0; 3];
+        degenerate[1].position = modelview.inverse() * Vec4::W;
+        for scaling in [NormalScaling::None, NormalScaling::Rescale(0.5), NormalScaling::Normalize] {
+            let mut generation = [None; MAX_TEXTURE_UNITS];
+            generation[..3].copy_from_slice(&texgen);
+            let stage = FixedFunctionVertex {
+                texture_units_used: 2,
+                texture_matrices,
+                texgen: generation,
+                ..stage(modelview, scaling)
+            };
+            assert_batch_matches(&stage, &vertices);
+            assert_batch_matches(&stage, &uniform);
+            assert_batch_matches(&stage, &degenerate);
+            // Generation replaces the attribute: unit 0's s is no longer the vertex's.
+            let shaded = stage.shade(&vertices[2]);
+            assert_ne!(shaded.varyings[slot::TEXCOORD0], vertices[2].texcoords[0][0]);
+        }
     }
 
     #[test]

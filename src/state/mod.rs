@@ -19,6 +19,7 @@ pub mod line_point;
 pub mod pixel_transfer;
 pub mod polygon;
 pub mod raster_pos;
+pub mod texgen;
 pub mod texture;
 pub mod transform;
 

@@ -111,6 +111,8 @@ impl Default for TextureEnv {
 pub struct TextureUnit {
     pub bound: [Arc<Texture>; 4],
     pub env: TextureEnv,
+    /// Texture coordinate generation (§2.12.4).
+    pub texgen: super::texgen::TexGenUnit,
 }
 
 /// The texture state of a context.
@@ -126,7 +128,8 @@ pub struct TextureState {
 impl Default for TextureState {
     fn default() -> Self {
         let defaults = TextureTarget::ALL.map(|t| Arc::new(Texture::new(0, t)));
-        let unit = TextureUnit { bound: defaults.clone(), env: TextureEnv::default() };
+        let unit =
+            TextureUnit { bound: defaults.clone(), env: TextureEnv::default(), texgen: Default::default() };
         TextureState {
             units: std::array::from_fn(|_| unit.clone()),
             defaults,
