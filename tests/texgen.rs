@@ -172,6 +172,11 @@ fn sphere_map_on_s_and_t() {
         gl.rotatef(90.0, 0.0, 0.0, 1.0);
         // eye = (0, 3, −4), n = (0, 0, 1): r = (0, 0.6, 0.8).
         assert_close(texcoords_at(gl, [3.0, 0.0, -4.0, 1.0]), [0.5, 0.6 / m + 0.5, 0.25, 0.75]);
+        // At the eye u has no direction: s and t are NaN (as in Mesa), r and q stay.
+        gl.load_identity();
+        let at_eye = texcoords_at(gl, [0.0, 0.0, 0.0, 1.0]);
+        assert!(at_eye[0].is_nan() && at_eye[1].is_nan(), "{at_eye:?}");
+        assert_eq!(at_eye[2..], [0.25, 0.75]);
     })
 }
 

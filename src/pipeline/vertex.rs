@@ -619,28 +619,31 @@ impl FixedFunctionVertex {
         }
     }
 
-    /// Unit `unit`'s texture coordinates of the vertex at `position` whose attribute is
-    /// `texcoord`: generated where enabled, then by the texture matrix (§2.12.4,
+    /// The texture matrix generated coordinates go through: none for the identity,
+    /// whose zero products would spread a NaN coordinate (a degenerate sphere map) into
+    /// the others; Mesa skips it too.
+    fn texgen_matrix(&self, unit: usize) -> Option<&Mat4> {
+        Some(&self.texture_matrices[unit]).filter(|m| **m != Mat4::IDENTITY)
+    }
+
+    /// The texture coordinates of the vertex at `position` whose attribute is
+    /// `texcoord`: generated where `generation` says, then through `matrix` (§2.12.4,
     /// §2.11.2). `normal` gives the texgen normal when a coordinate reads it. Both shading
     /// paths call this, so their results agree bit for bit.
     #[inline]
-    fn texcoord(
+    fn generated_texcoord(
         &self,
-        unit: usize,
+        generation: &TexGen,
+        matrix: Option<&Mat4>,
         texcoord: [f32; 4],
         position: Vec4,
         normal: impl FnOnce() -> Vec3,
     ) -> Vec4 {
-        let coords = match &self.texgen[unit] {
-            None => Vec4::from_array(texcoord),
-            Some(generation) => {
-                // W and 0 stand for what no coordinate reads.
-                let eye = if generation.reads_eye() { self.modelview * position } else { Vec4::W };
-                let normal = if generation.reads_normal() { normal() } else { Vec3::ZERO };
-                generation.apply(texcoord, position, eye, normal)
-            }
-        };
-        self.texture_matrices[unit] * coords
+        // W and 0 stand for what no coordinate reads.
+        let eye = if generation.reads_eye() { self.modelview * position } else { Vec4::W };
+        let normal = if generation.reads_normal() { normal() } else { Vec3::ZERO };
+        let coords = generation.apply(texcoord, position, eye, normal);
+        matrix.map_or(coords, |m| *m * coords)
     }
 
     /// The lit colours of `v` (GL 2.1 §2.14.1): the front face's into the colour slots,
@@ -752,9 +755,10 @@ impl VertexShader for FixedFunctionVertex {
             };
             let uniform_normal =
                 input.normal.uniform().filter(|_| generation.reads_normal()).map(|n| self.texgen_normal(n));
+            let matrix = self.texgen_matrix(unit);
             for (i, &p) in input.positions.iter().enumerate() {
                 let normal = || uniform_normal.unwrap_or_else(|| self.texgen_normal(input.normal.get(i)));
-                let tc = self.texcoord(unit, coords.get(i), p, normal);
+                let tc = self.generated_texcoord(generation, matrix, coords.get(i), p, normal);
                 out.varyings_mut(i)[slot::TEXCOORD0 + 4 * unit..][..4].copy_from_slice(&tc.to_array());
             }
         }
@@ -785,7 +789,14 @@ impl VertexShader for FixedFunctionVertex {
             None => v.fog_coord,
         };
         for unit in 0..self.texture_units_used {
-            let tc = self.texcoord(unit, v.texcoords[unit], v.position, || self.texgen_normal(v.normal));
+            let tc = match &self.texgen[unit] {
+                None => self.texture_matrices[unit] * Vec4::from_array(v.texcoords[unit]),
+                Some(generation) => {
+                    let normal = || self.texgen_normal(v.normal);
+                    let matrix = self.texgen_matrix(unit);
+                    self.generated_texcoord(generation, matrix, v.texcoords[unit], v.position, normal)
+                }
+            };
             varyings[slot::TEXCOORD0 + 4 * unit..][..4].copy_from_slice(&tc.to_array());
         }
         if let Some(attenuation) = &self.point_attenuation {
