@@ -90,6 +90,11 @@ fn textures() {
     build_and_run("textures");
 }
 
+#[test]
+fn texgen() {
+    build_and_run("texgen");
+}
+
 /// A seeded random sequence of calls through the C ABI (see the program), run plainly
 /// and under valgrind's memcheck when it is installed.
 #[test]
