@@ -284,6 +284,9 @@ fn integer_and_double_forms() {
     })
 }
 
+/// A command expected to fail: what it tests, the call, the error.
+type BadCall = (&'static str, Box<dyn Fn(&mut Gl)>, u32);
+
 /// Every coordinate's mode and planes on the active unit.
 fn snapshot(gl: &mut Gl) -> Vec<[f32; 4]> {
     COORDS
@@ -301,7 +304,7 @@ fn errors_change_nothing() {
         gl.tex_geni(gl::S, gl::TEXTURE_GEN_MODE, gl::SPHERE_MAP as i32);
         gl.tex_genfv(gl::R, gl::OBJECT_PLANE, &[1.0, 2.0, 3.0, 4.0]);
         let before = snapshot(gl);
-        let bad: [(&str, Box<dyn Fn(&mut Gl)>, u32); 13] = [
+        let bad: [BadCall; 13] = [
             (
                 "coord",
                 Box::new(|gl| gl.tex_geni(gl::TEXTURE_2D, gl::TEXTURE_GEN_MODE, gl::OBJECT_LINEAR as i32)),
