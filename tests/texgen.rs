@@ -3,7 +3,8 @@
 //! unit 0's final coordinates); the eye plane carried by the modelview current when it
 //! is specified; the texture matrix after generation; the queries and their initial
 //! values; the errors, with the state unchanged after them; `glPushAttrib` with
-//! `GL_TEXTURE_BIT`; display lists; and generation on a unit nothing else uses.
+//! `GL_TEXTURE_BIT`; display lists; generation on a unit nothing else uses; and the
+//! raster position's coordinates (§2.13).
 
 use minigl::gl;
 use minigl::{Context, Gl};
@@ -486,5 +487,28 @@ fn generation_on_an_unused_unit_draws_as_before() {
         gl.end();
         assert_eq!(gl.get_error(), gl::NO_ERROR);
         assert_eq!(gl.framebuffer().front[SIZE / 2 * SIZE + SIZE / 2], [0, 255, 0, 255]);
+    })
+}
+
+#[test]
+fn the_raster_position_generates_its_coordinates() {
+    with_gl(|gl| {
+        gl.tex_geni(gl::S, gl::TEXTURE_GEN_MODE, gl::OBJECT_LINEAR as i32);
+        gl.tex_genfv(gl::S, gl::OBJECT_PLANE, &[0.0, 0.0, 2.0, 1.0]);
+        gl.tex_geni(gl::T, gl::TEXTURE_GEN_MODE, gl::NORMAL_MAP as i32);
+        gl.enable(gl::TEXTURE_GEN_S);
+        gl.enable(gl::TEXTURE_GEN_T);
+        gl.normal3f(0.0, 3.0, 4.0);
+        gl.enable(gl::NORMALIZE);
+        gl.tex_coord4f(0.25, 0.5, 0.75, 1.0);
+        gl.matrix_mode(gl::TEXTURE);
+        gl.scalef(1.0, 1.0, 2.0);
+        gl.matrix_mode(gl::MODELVIEW);
+        gl.raster_pos4f(1.0, 2.0, 3.0, 1.0);
+        let mut v = [0.0f32; 4];
+        gl.get_floatv(gl::CURRENT_RASTER_TEXTURE_COORDS, &mut v);
+        // s = 2z + w, t = the normalized normal's y, r through the texture matrix.
+        assert_close(v, [7.0, 0.6, 1.5, 1.0]);
+        assert_eq!(gl.get_error(), gl::NO_ERROR);
     })
 }

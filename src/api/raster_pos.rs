@@ -6,8 +6,9 @@
 //! them makes the raster position invalid and changes nothing else), division and the
 //! viewport transformation. The point carries the current colours (clamped, §2.14.6),
 //! or with `GL_LIGHTING` the front colours the lighting equation gives it, the texture
-//! coordinates (through each unit's texture matrix) and its eye distance. `glWindowPos` (GL 1.4) takes window coordinates as
-//! they are: always valid, z mapped into the depth range after clamping to [0, 1].
+//! coordinates (generated, §2.12.4, then through each unit's texture matrix) and its eye
+//! distance. `glWindowPos` (GL 1.4) takes window coordinates as they are: always valid,
+//! z mapped into the depth range after clamping to [0, 1].
 
 use super::Gl;
 use crate::enums as gl;
@@ -58,8 +59,7 @@ impl Gl {
             clip.w,
         ];
         let c = &s.current;
-        let texcoords =
-            std::array::from_fn(|u| (*s.matrices.texture[u].top() * Vec4::from(c.texcoords[u])).into());
+        let texcoords = self.raster_texcoords(object, eye);
         // §2.13: the colours are the vertex's after lighting, the front face's, lit with
         // the current material and normal (§2.14.1); else the current colours, clamped.
         let (color, secondary_color) = match self.lighting_with(&[s.lighting.materials]) {

@@ -1,7 +1,8 @@
 //! Texture coordinate generation at the API (GL 2.1 §2.12.4): `glTexGen{ifd}` and
 //! `glTexGen{ifd}v` set a coordinate's mode and planes on the active texture unit,
 //! `glGetTexGen{ifd}v` (§6.1.3) reads them back; and, at a draw, [`Gl::texgen`] resolves
-//! the enables and the state into the vertex stage's [`TexGen`] per unit.
+//! the enables and the state into the vertex stage's [`TexGen`] per unit (which
+//! `glRasterPos` applies too, §2.13).
 //!
 //! The state is the unit's `texgen` (`state::texgen`); the double forms convert to
 //! single precision at the door, as Mesa does (the state is single precision), and are
@@ -13,11 +14,12 @@ use crate::enums as gl;
 use crate::error::GlError;
 use crate::objects::list::Command;
 use crate::pipeline::texgen::{GenFunc, TexGen};
-use crate::state::UnitCap;
 use crate::state::enable::MAX_TEXTURE_UNITS;
 use crate::state::texgen::TexGenMode;
+use crate::state::{Cap, UnitCap};
+use crate::transform;
 use crate::types::*;
-use glam::Vec4;
+use glam::{Mat4, Vec3, Vec4};
 
 /// The enable of each coordinate, s, t, r, q.
 const GEN_CAPS: [UnitCap; 4] =
@@ -197,6 +199,38 @@ impl Gl {
             }
         });
         self.record(r.map(Some))
+    }
+
+    /// The raster position's texture coordinates (§2.13): the current ones, generated
+    /// and transformed as a vertex's at `object` (eye coordinates `eye`) would be, with
+    /// the vertex stage's rules (`FixedFunctionVertex::generated_texcoord`).
+    pub(super) fn raster_texcoords(&self, object: Vec4, eye: Vec4) -> [[f32; 4]; MAX_TEXTURE_UNITS] {
+        let s = &self.state;
+        let texgen = self.texgen();
+        let normal = || {
+            let modelview = *s.matrices.modelview.top();
+            let n = transform::normal_matrix(modelview) * Vec3::from(s.current.normal);
+            if s.enables.get(Cap::Normalize) {
+                n * n.length_recip()
+            } else if s.enables.get(Cap::RescaleNormal) {
+                n * transform::rescale_normal_factor(modelview)
+            } else {
+                n
+            }
+        };
+        std::array::from_fn(|u| {
+            let matrix = *s.matrices.texture[u].top();
+            let current = s.current.texcoords[u];
+            match &texgen[u] {
+                None => (matrix * Vec4::from(current)).into(),
+                Some(generation) => {
+                    let n = if generation.reads_normal() { normal() } else { Vec3::ZERO };
+                    let coords = generation.apply(current, object, eye, n);
+                    // An identity matrix is skipped, as for a vertex.
+                    if matrix == Mat4::IDENTITY { coords.into() } else { (matrix * coords).into() }
+                }
+            }
+        })
     }
 
     /// Each unit's generation for a draw: the enabled coordinates with their function

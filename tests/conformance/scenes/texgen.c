@@ -3,7 +3,7 @@
  * unit 0's final coordinates), with a non-trivial modelview, normals of any length,
  * GL_NORMALIZE and GL_RESCALE_NORMAL, the texture matrix after generation, an eye
  * plane carried by the modelview current when it is given, glGetTexGen, the errors,
- * glPushAttrib and display lists.
+ * glPushAttrib, display lists and the raster position's coordinates (§2.13).
  *
  * Mesa's fixed-function vertex program generates (and applies the texture matrix to)
  * only the coordinates of units with an enabled, complete texture, so unit 0 has a
@@ -359,4 +359,52 @@ SCENE(texgen_state_and_errors, "texgen", EXACT) {
     glRotatef(90, 1, 0, 0);
     glCallList(list);
     log_planes("called");
+}
+
+/* glRasterPos generates its texture coordinates as a vertex does (§2.13). Without
+ * GL_NORMALIZE and GL_RESCALE_NORMAL: Mesa 22's glRasterPos (main/rastpos.c) generates
+ * from the eye normal before either, which it applies for lighting only, where minigl
+ * uses the vertex stage's normal (its Rust tests check the normalized case). */
+static void log_raster(const char *label) {
+    GLfloat v[4] = {-9, -9, -9, -9};
+    glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS, v);
+    char line[256];
+    int len = snprintf(line, sizeof line, "%s:", label);
+    for (int k = 0; k < 4; k++) len += format(line + len, sizeof line - len, v[k]);
+    log_text("%s", line);
+    log_error(label);
+}
+
+SCENE(texgen_raster_position, "texgen", EXACT) {
+    setup();
+    static const GLfloat plane[4] = {0.5f, 0, 2, 1};
+    modelview_a();
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGenfv(GL_S, GL_OBJECT_PLANE, plane);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+    glTexGenfv(GL_Q, GL_EYE_PLANE, plane);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_R);
+    glEnable(GL_TEXTURE_GEN_Q);
+    glTexCoord4f(0.125f, 0.25f, 0.375f, 0.5f);
+    glNormal3f(0, 3, 4);
+    glRasterPos3f(1, 2, -3);
+    log_raster("all four");
+    modelview_b();
+    glRasterPos4f(-2, 1, 0.5f, 2);
+    log_raster("modelview B");
+    glDisable(GL_TEXTURE_GEN_T);
+    glDisable(GL_TEXTURE_GEN_Q);
+    glMatrixMode(GL_TEXTURE);
+    glRotatef(30, 0, 0, 1);
+    glTranslatef(0.5f, 0, 0);
+    glMatrixMode(GL_MODELVIEW);
+    glRasterPos3f(0.5f, -1, 2);
+    log_raster("S and R, texture matrix");
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_R);
+    glRasterPos3f(0.5f, -1, 2);
+    log_raster("none");
 }
