@@ -88,6 +88,7 @@ impl Gl {
             vertex: FixedFunctionVertex {
                 modelview_projection: projection * modelview,
                 texture_matrices: std::array::from_fn(|u| *s.matrices.texture[u].top()),
+                texgen: self.texgen(),
                 texture_units_used,
                 normal_matrix: transform::normal_matrix(modelview),
                 normal_scaling,

@@ -1881,7 +1881,7 @@ impl Gl {
                     lock(&object.data).params = params[target];
                 }
             }
-            self.state.textures.units[unit] = TextureUnit { bound, env: saved_unit.env };
+            self.state.textures.units[unit] = TextureUnit { bound, ..saved_unit };
         }
     }
 

@@ -34,5 +34,6 @@ pub mod raster;
 pub mod sampler;
 pub mod setup;
 pub mod texenv;
+pub mod texgen;
 pub mod vertex;
 pub mod viewport;
