@@ -214,13 +214,22 @@ fn strings_name_minigl() {
         assert!(version.contains(env!("CARGO_PKG_VERSION")));
         assert!(gl.get_string(gl::VENDOR).unwrap().starts_with("minigl"));
         assert!(gl.get_string(gl::RENDERER).is_some());
-        // Space-separated GL_ names, the working ones only: no texture extension
-        // before texture sampling exists.
+        // Space-separated GL_ names, the working ones only: the texture ones whose
+        // sampling exists, not anisotropic filtering (stored, not applied) nor 3D
+        // textures by their EXT names (glTexImage3DEXT is not exported).
         let extensions = gl.get_string(gl::EXTENSIONS).unwrap();
         let names: Vec<&str> = extensions.trim_end_matches('\0').split(' ').collect();
         assert!(names.iter().all(|n| n.starts_with("GL_") && n.len() > 6), "{extensions:?}");
         assert!(names.contains(&"GL_ARB_vertex_buffer_object") && names.contains(&"GL_EXT_bgra"));
-        assert!(!names.iter().any(|n| n.contains("texture") || n.contains("multitexture")), "{extensions:?}");
+        assert!(names.contains(&"GL_ARB_multitexture") && names.contains(&"GL_ARB_texture_env_combine"));
+        assert!(
+            !names.iter().any(|n| n.contains("anisotropic") || n.contains("texture3D")),
+            "{extensions:?}"
+        );
+        let mut sorted = names.clone();
+        sorted.sort();
+        sorted.dedup();
+        assert_eq!(sorted, names, "sorted, each once");
         assert_eq!(gl.get_string(gl::TRIANGLES), None);
         assert_eq!(gl.get_error(), gl::INVALID_ENUM);
     })

@@ -169,3 +169,35 @@ fn a_queued_draw_samples_the_texture_as_it_was() {
             .unwrap();
     }
 }
+
+#[test]
+fn a_texture_shared_by_two_contexts_draws_on_two_threads() {
+    // Context a makes the texture; b, sharing a's objects, draws with it on another
+    // thread while a draws with it on this one; then a replaces a texel and b sees it.
+    let a = context(8);
+    let b = Context::builder(8, 8).share_with(&a).build().unwrap();
+    a.with(|gl| texture_2x2(gl, gl::NEAREST)).unwrap();
+    let draw = |gl: &mut Gl| {
+        pixel_projection(gl, 8.0);
+        gl.bind_texture(gl::TEXTURE_2D, 1);
+        gl.enable(gl::TEXTURE_2D);
+        gl.color4f(1.0, 1.0, 1.0, 1.0);
+        for _ in 0..50 {
+            textured_quad(gl, [0.0, 0.0, 8.0, 8.0], [0.0, 0.0, 1.0, 1.0]);
+        }
+        [pixel(gl, 1, 1), pixel(gl, 6, 6)]
+    };
+    let seen_b = std::thread::scope(|scope| {
+        let other = scope.spawn(|| b.with(draw).unwrap());
+        let seen_a = a.with(draw).unwrap();
+        assert_eq!(seen_a, [[255, 0, 0, 255], [255, 255, 255, 255]]);
+        other.join().unwrap()
+    });
+    assert_eq!(seen_b, [[255, 0, 0, 255], [255, 255, 255, 255]]);
+    a.with(|gl| {
+        gl.tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[7, 8, 9, 255])
+    })
+    .unwrap();
+    let seen = std::thread::scope(|scope| scope.spawn(|| b.with(draw).unwrap()).join().unwrap());
+    assert_eq!(seen[0], [7, 8, 9, 255]);
+}

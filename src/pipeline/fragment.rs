@@ -158,7 +158,7 @@ impl FragmentState {
         let Some(tex) = &self.texturing else { return d };
         let (dx, dy) = (b.x - a.x, b.y - a.y);
         let length = dx.abs().max(dy.abs());
-        if !(length > 0.0) {
+        if length.is_nan() || length <= 0.0 {
             return d;
         }
         for stage in &tex.units {
