@@ -553,17 +553,14 @@ fn modulate_by_texture(sampler: &Sampler, [s, t, q]: &[F32s; 3], colors: [&mut F
     }
     let [red, green, blue, alpha] = colors;
     let mut texels = [[0i32; 4]; LANES];
-    match sampler.span_bilinear() {
-        Some(span) => {
-            let packed = span.sample(&projected.map(|c| c[0]), &projected.map(|c| c[1]));
-            for l in 0..LANES {
-                texels[l] = packed[l].to_ne_bytes().map(i32::from);
-            }
+    if sampler.has_span_form() {
+        let packed = sampler.sample_span(&projected.map(|c| c[0]), &projected.map(|c| c[1]), &lods);
+        for l in 0..LANES {
+            texels[l] = packed[l].to_ne_bytes().map(i32::from);
         }
-        None => {
-            for l in 0..LANES {
-                texels[l] = sampler.sample_color8(projected[l], lods[(l % SPAN_WIDTH) / 2]);
-            }
+    } else {
+        for l in 0..LANES {
+            texels[l] = sampler.sample_color8(projected[l], lods[(l % SPAN_WIDTH) / 2]);
         }
     }
     for l in 0..LANES {

@@ -108,6 +108,8 @@ pub struct Sampler {
     needs_lod: bool,
     /// A 2D texture whose wrap modes never read the border colour ([`plain_2d`]).
     plain_2d: bool,
+    /// Whether [`Sampler::sample_span`] takes it.
+    span_form: bool,
     pub depth: Option<DepthSampling>,
     /// The base internal format the texture environment sees (a depth texture's is its
     /// `GL_DEPTH_TEXTURE_MODE`).
@@ -209,7 +211,7 @@ impl Sampler {
         } else {
             0.0
         };
-        Some(Sampler {
+        let mut sampler = Sampler {
             target,
             levels: last - base + 1,
             images,
@@ -230,7 +232,10 @@ impl Sampler {
                     .all(|w| matches!(w, Wrap::Repeat | Wrap::ClampToEdge | Wrap::MirroredRepeat)),
             depth,
             base_format,
-        })
+            span_form: false,
+        };
+        sampler.span_form = sampler.span_form_applies();
+        Some(sampler)
     }
 
     /// Whether [`lod`](Self::lod) matters for this texture (else any λ will do).
@@ -513,7 +518,7 @@ fn floor_to_int(v: f32) -> i32 {
 /// ⌊(u − ½)·256⌋: a LINEAR sample position in texels in 24.8 fixed point, its
 /// integer part the first texel, its fraction the weight of the second. |u| is kept
 /// under 2^22 first (farther out the texels repeat or clamp alike), so the conversion
-/// never saturates and the span form ([`SpanBilinear`]) can compute it in lanes.
+/// never saturates.
 #[inline(always)]
 fn fixed_point(u: f32) -> i32 {
     const LIMIT: f32 = (1 << 22) as f32;
@@ -619,64 +624,69 @@ fn lerp_packed(a: u32, b: u32, w: u32) -> u32 {
     even | odd
 }
 
-/// The span form of the most common lookup: bilinear REPEAT on one level of a 2D colour
-/// texture of power-of-two sizes without border, with no mipmaps to choose from (λ does
-/// not matter). The fast loops sample sixteen lanes at once through it; texels and
-/// weights are those of [`Sampler::sample_color8`] (the same [`fixed_point`] and
-/// [`lerp_packed`]).
-pub struct SpanBilinear<'a> {
-    texels: &'a [[u8; 4]],
-    width: usize,
-    size: [f32; 2],
-    mask: [i32; 2],
-}
-
 impl Sampler {
-    /// The span form of this texture's lookups, when it has one.
-    pub fn span_bilinear(&self) -> Option<SpanBilinear<'_>> {
-        let image = self.images.first()?;
-        let Texels::Color(texels) = &image.level.texels else { return None };
-        let [w, h, _] = image.size;
-        let pot = |n: i32| n & (n - 1) == 0;
-        let simple = self.target == TextureTarget::D2
-            && !self.needs_lod
-            && self.min_filter == Filter::Linear
-            && self.wrap[..2] == [Wrap::Repeat; 2]
-            && image.border == [0; 3]
-            && pot(w)
-            && pot(h);
-        simple.then_some(SpanBilinear {
-            texels,
-            width: image.stride[1],
-            size: [w as f32, h as f32],
-            mask: [w - 1, h - 1],
-        })
+    /// Whether [`sample_span`](Self::sample_span) takes this texture: 2D colour, REPEAT
+    /// in s and t, every level a power of two in both sizes without border.
+    #[inline]
+    pub fn has_span_form(&self) -> bool {
+        self.span_form
     }
-}
 
-impl SpanBilinear<'_> {
-    /// The filtered texels (packed RGBA8) at projected coordinates (s, t) per lane.
+    fn span_form_applies(&self) -> bool {
+        let pot = |n: i32| n & (n - 1) == 0;
+        self.target == TextureTarget::D2
+            && self.depth.is_none()
+            && self.wrap[..2] == [Wrap::Repeat; 2]
+            && self.images.iter().all(|i| i.border == [0; 3] && pot(i.size[0]) && pot(i.size[1]))
+    }
+
+    /// The span form of the most common lookup (a texture [`has_span_form`]): sixteen
+    /// lanes of a span at projected (s, t), λ per quad (lanes 2k, 2k + 1, 8 + 2k,
+    /// 9 + 2k take `lods[k]`), packed RGBA8 out. The same levels, texels and weights
+    /// as [`sample_color8`](Self::sample_color8) lane by lane.
+    ///
+    /// [`has_span_form`]: Self::has_span_form
     #[inline(always)]
-    pub fn sample<const N: usize>(&self, s: &[f32; N], t: &[f32; N]) -> [u32; N] {
-        let mut fx = [0i32; N];
-        let mut fy = [0i32; N];
-        for l in 0..N {
-            fx[l] = fixed_point(s[l] * self.size[0]);
-            fy[l] = fixed_point(t[l] * self.size[1]);
-        }
+    pub fn sample_span<const N: usize>(&self, s: &[f32; N], t: &[f32; N], lods: &[f32]) -> [u32; N] {
         let mut out = [0u32; N];
-        for l in 0..N {
-            let (x0, y0) = ((fx[l] >> 8) & self.mask[0], (fy[l] >> 8) & self.mask[1]);
-            let (x1, y1) = ((x0 + 1) & self.mask[0], (y0 + 1) & self.mask[1]);
-            let (wx, wy) = ((fx[l] & 0xFF) as u32, (fy[l] & 0xFF) as u32);
-            let (row0, row1) = (y0 as usize * self.width, y1 as usize * self.width);
-            let at = |i: usize| u32::from_ne_bytes(self.texels[i]);
-            let lower = lerp_packed(at(row0 + x0 as usize), at(row0 + x1 as usize), wx);
-            let upper = lerp_packed(at(row1 + x0 as usize), at(row1 + x1 as usize), wx);
-            out[l] = lerp_packed(lower, upper, wy);
+        for (k, &lod) in lods.iter().enumerate() {
+            let (first, second, filter) = self.select(lod);
+            let lanes = [2 * k, 2 * k + 1, 8 + 2 * k, 9 + 2 * k];
+            let level = |index: usize, lane: usize| {
+                let image = &self.images[index];
+                let Texels::Color(texels) = &image.level.texels else { return 0 };
+                repeat_pot(texels, image, filter, s[lane], t[lane])
+            };
+            for &lane in lanes.iter().filter(|&&l| l < N) {
+                let mut texel = level(first, lane);
+                if let Some((index, weight)) = second {
+                    texel = lerp_packed(texel, level(index, lane), weight as u32);
+                }
+                out[lane] = texel;
+            }
         }
         out
     }
+}
+
+/// One power-of-two level without border sampled at (s, t) under REPEAT, NEAREST or
+/// LINEAR: [`plain_2d`] with the wraps as masks.
+#[inline(always)]
+fn repeat_pot(texels: &[[u8; 4]], image: &MipImage, filter: Filter, s: f32, t: f32) -> u32 {
+    let [w, h, _] = image.size;
+    let (mx, my) = (w - 1, h - 1);
+    let width = image.stride[1];
+    let at = |i: i32, j: i32| u32::from_ne_bytes(texels[j as usize * width + i as usize]);
+    if filter == Filter::Nearest {
+        return at(floor_to_int(s * w as f32) & mx, floor_to_int(t * h as f32) & my);
+    }
+    let (fx, fy) = (fixed_point(s * w as f32), fixed_point(t * h as f32));
+    let (x0, y0) = ((fx >> 8) & mx, (fy >> 8) & my);
+    let (x1, y1) = ((x0 + 1) & mx, (y0 + 1) & my);
+    let (wx, wy) = ((fx & 0xFF) as u32, (fy & 0xFF) as u32);
+    let lower = lerp_packed(at(x0, y0), at(x1, y0), wx);
+    let upper = lerp_packed(at(x0, y1), at(x1, y1), wx);
+    lerp_packed(lower, upper, wy)
 }
 
 /// One level of a 2D colour texture without border texels, filtered at `c` in a wrap
