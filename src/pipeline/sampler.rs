@@ -649,18 +649,42 @@ impl Sampler {
     #[inline(always)]
     pub fn sample_span<const N: usize>(&self, s: &[f32; N], t: &[f32; N], lods: &[f32]) -> [u32; N] {
         let mut out = [0u32; N];
+        if !self.needs_lod {
+            // One level and one filter for every lane: positions in lanes, then texels.
+            let level = PotLevel::new(&self.images[0]);
+            if self.mag_filter == Filter::Nearest {
+                for l in 0..N {
+                    out[l] = level.nearest(s[l], t[l]);
+                }
+                return out;
+            }
+            let mut fx = [0i32; N];
+            let mut fy = [0i32; N];
+            for l in 0..N {
+                fx[l] = fixed_point(s[l] * level.size[0]);
+                fy[l] = fixed_point(t[l] * level.size[1]);
+            }
+            for l in 0..N {
+                out[l] = level.bilinear(fx[l], fy[l]);
+            }
+            return out;
+        }
         for (k, &lod) in lods.iter().enumerate() {
             let (first, second, filter) = self.select(lod);
             let lanes = [2 * k, 2 * k + 1, 8 + 2 * k, 9 + 2 * k];
-            let level = |index: usize, lane: usize| {
-                let image = &self.images[index];
-                let Texels::Color(texels) = &image.level.texels else { return 0 };
-                repeat_pot(texels, image, filter, s[lane], t[lane])
+            let levels = [Some(first), second.map(|(index, _)| index)]
+                .map(|i| i.map(|i| PotLevel::new(&self.images[i])));
+            let sample = |level: &PotLevel, lane: usize| match filter {
+                Filter::Nearest => level.nearest(s[lane], t[lane]),
+                _ => {
+                    level.bilinear(fixed_point(s[lane] * level.size[0]), fixed_point(t[lane] * level.size[1]))
+                }
             };
+            let [Some(near), far] = &levels else { continue };
             for &lane in lanes.iter().filter(|&&l| l < N) {
-                let mut texel = level(first, lane);
-                if let Some((index, weight)) = second {
-                    texel = lerp_packed(texel, level(index, lane), weight as u32);
+                let mut texel = sample(near, lane);
+                if let (Some(far), Some((_, weight))) = (far, second) {
+                    texel = lerp_packed(texel, sample(far, lane), weight as u32);
                 }
                 out[lane] = texel;
             }
@@ -669,24 +693,47 @@ impl Sampler {
     }
 }
 
-/// One power-of-two level without border sampled at (s, t) under REPEAT, NEAREST or
-/// LINEAR: [`plain_2d`] with the wraps as masks.
-#[inline(always)]
-fn repeat_pot(texels: &[[u8; 4]], image: &MipImage, filter: Filter, s: f32, t: f32) -> u32 {
-    let [w, h, _] = image.size;
-    let (mx, my) = (w - 1, h - 1);
-    let width = image.stride[1];
-    let at = |i: i32, j: i32| u32::from_ne_bytes(texels[j as usize * width + i as usize]);
-    if filter == Filter::Nearest {
-        return at(floor_to_int(s * w as f32) & mx, floor_to_int(t * h as f32) & my);
+/// One power-of-two level without border as [`Sampler::sample_span`] reads it:
+/// [`plain_2d`] under REPEAT, the wraps as masks.
+struct PotLevel<'a> {
+    texels: &'a [[u8; 4]],
+    width: usize,
+    size: [f32; 2],
+    mask: [i32; 2],
+}
+
+impl<'a> PotLevel<'a> {
+    #[inline(always)]
+    fn new(image: &'a MipImage) -> Self {
+        let texels = match &image.level.texels {
+            Texels::Color(texels) => texels.as_slice(),
+            Texels::Depth(_) => &[],
+        };
+        let [w, h, _] = image.size;
+        PotLevel { texels, width: image.stride[1], size: [w as f32, h as f32], mask: [w - 1, h - 1] }
     }
-    let (fx, fy) = (fixed_point(s * w as f32), fixed_point(t * h as f32));
-    let (x0, y0) = ((fx >> 8) & mx, (fy >> 8) & my);
-    let (x1, y1) = ((x0 + 1) & mx, (y0 + 1) & my);
-    let (wx, wy) = ((fx & 0xFF) as u32, (fy & 0xFF) as u32);
-    let lower = lerp_packed(at(x0, y0), at(x1, y0), wx);
-    let upper = lerp_packed(at(x0, y1), at(x1, y1), wx);
-    lerp_packed(lower, upper, wy)
+
+    #[inline(always)]
+    fn at(&self, i: i32, j: i32) -> u32 {
+        u32::from_ne_bytes(self.texels[j as usize * self.width + i as usize])
+    }
+
+    #[inline(always)]
+    fn nearest(&self, s: f32, t: f32) -> u32 {
+        self.at(floor_to_int(s * self.size[0]) & self.mask[0], floor_to_int(t * self.size[1]) & self.mask[1])
+    }
+
+    /// Bilinear at the fixed-point positions ([`fixed_point`]) fx, fy.
+    #[inline(always)]
+    fn bilinear(&self, fx: i32, fy: i32) -> u32 {
+        let [mx, my] = self.mask;
+        let (x0, y0) = ((fx >> 8) & mx, (fy >> 8) & my);
+        let (x1, y1) = ((x0 + 1) & mx, (y0 + 1) & my);
+        let (wx, wy) = ((fx & 0xFF) as u32, (fy & 0xFF) as u32);
+        let lower = lerp_packed(self.at(x0, y0), self.at(x1, y0), wx);
+        let upper = lerp_packed(self.at(x0, y1), self.at(x1, y1), wx);
+        lerp_packed(lower, upper, wy)
+    }
 }
 
 /// One level of a 2D colour texture without border texels, filtered at `c` in a wrap
