@@ -664,34 +664,43 @@ impl Sampler {
                 fx[l] = fixed_point(s[l] * level.size[0]);
                 fy[l] = fixed_point(t[l] * level.size[1]);
             }
-            for l in 0..N {
-                out[l] = level.bilinear(fx[l], fy[l]);
-            }
-            return out;
+            return level.bilinear_lanes(&fx, &fy);
         }
         for (k, &lod) in lods.iter().enumerate() {
             let (first, second, filter) = self.select(lod);
             let lanes = [2 * k, 2 * k + 1, 8 + 2 * k, 9 + 2 * k];
-            let levels = [Some(first), second.map(|(index, _)| index)]
-                .map(|i| i.map(|i| PotLevel::new(&self.images[i])));
-            let sample = |level: &PotLevel, lane: usize| match filter {
-                Filter::Nearest => level.nearest(s[lane], t[lane]),
-                _ => {
-                    level.bilinear(fixed_point(s[lane] * level.size[0]), fixed_point(t[lane] * level.size[1]))
+            if lanes[3] >= N {
+                continue;
+            }
+            let (qs, qt) = (lanes.map(|l| s[l]), lanes.map(|l| t[l]));
+            let level = |index: usize| {
+                let level = PotLevel::new(&self.images[index]);
+                match filter {
+                    Filter::Nearest => std::array::from_fn(|i| level.nearest(qs[i], qt[i])),
+                    _ => {
+                        let fx = qs.map(|s| fixed_point(s * level.size[0]));
+                        let fy = qt.map(|t| fixed_point(t * level.size[1]));
+                        level.bilinear_lanes(&fx, &fy)
+                    }
                 }
             };
-            let [Some(near), far] = &levels else { continue };
-            for &lane in lanes.iter().filter(|&&l| l < N) {
-                let mut texel = sample(near, lane);
-                if let (Some(far), Some((_, weight))) = (far, second) {
-                    texel = lerp_packed(texel, sample(far, lane), weight as u32);
+            let mut texels: [u32; 4] = level(first);
+            if let Some((index, weight)) = second {
+                let far = level(index);
+                for (texel, far) in texels.iter_mut().zip(far) {
+                    *texel = lerp_packed(*texel, far, weight as u32);
                 }
-                out[lane] = texel;
+            }
+            for (i, &lane) in lanes.iter().enumerate() {
+                out[lane] = texels[i];
             }
         }
         out
     }
 }
+
+/// What a malformed level reads as (see [`PotLevel::new`]).
+static BLACK: [[u8; 4]; 1] = [[0; 4]];
 
 /// One power-of-two level without border as [`Sampler::sample_span`] reads it:
 /// [`plain_2d`] under REPEAT, the wraps as masks.
@@ -710,12 +719,21 @@ impl<'a> PotLevel<'a> {
             Texels::Depth(_) => &[],
         };
         let [w, h, _] = image.size;
-        PotLevel { texels, width: image.stride[1], size: [w as f32, h as f32], mask: [w - 1, h - 1] }
+        // A level too short for its size (never made so) reads nothing: texel 0 only.
+        let fits = texels.len() >= image.stride[1] * h as usize && image.stride[1] >= w as usize;
+        let (texels, mask) =
+            if fits && !texels.is_empty() { (texels, [w - 1, h - 1]) } else { (&BLACK[..], [0, 0]) };
+        PotLevel { texels, width: image.stride[1], size: [w as f32, h as f32], mask }
     }
 
+    /// Texel (i, j), both masked into the level.
     #[inline(always)]
     fn at(&self, i: i32, j: i32) -> u32 {
-        u32::from_ne_bytes(self.texels[j as usize * self.width + i as usize])
+        let index = (j & self.mask[1]) as usize * self.width + (i & self.mask[0]) as usize;
+        debug_assert!(index < self.texels.len());
+        // SAFETY: i & mask < w ≤ width and j & mask < h, and the level holds width · h
+        // texels (a level without border: width = w); `new` checks the length.
+        u32::from_ne_bytes(unsafe { *self.texels.get_unchecked(index) })
     }
 
     #[inline(always)]
@@ -723,16 +741,27 @@ impl<'a> PotLevel<'a> {
         self.at(floor_to_int(s * self.size[0]) & self.mask[0], floor_to_int(t * self.size[1]) & self.mask[1])
     }
 
-    /// Bilinear at the fixed-point positions ([`fixed_point`]) fx, fy.
+    /// Bilinear at the fixed-point positions ([`fixed_point`]) fx, fy of each lane:
+    /// the four texels of every lane gathered first, then lerped lane-wise (which
+    /// vectorizes; the gather does not).
     #[inline(always)]
-    fn bilinear(&self, fx: i32, fy: i32) -> u32 {
-        let [mx, my] = self.mask;
-        let (x0, y0) = ((fx >> 8) & mx, (fy >> 8) & my);
-        let (x1, y1) = ((x0 + 1) & mx, (y0 + 1) & my);
-        let (wx, wy) = ((fx & 0xFF) as u32, (fy & 0xFF) as u32);
-        let lower = lerp_packed(self.at(x0, y0), self.at(x1, y0), wx);
-        let upper = lerp_packed(self.at(x0, y1), self.at(x1, y1), wx);
-        lerp_packed(lower, upper, wy)
+    fn bilinear_lanes<const N: usize>(&self, fx: &[i32; N], fy: &[i32; N]) -> [u32; N] {
+        let mut corners = [[0u32; N]; 4];
+        for l in 0..N {
+            let (x0, y0) = (fx[l] >> 8, fy[l] >> 8);
+            corners[0][l] = self.at(x0, y0);
+            corners[1][l] = self.at(x0 + 1, y0);
+            corners[2][l] = self.at(x0, y0 + 1);
+            corners[3][l] = self.at(x0 + 1, y0 + 1);
+        }
+        let mut out = [0u32; N];
+        for l in 0..N {
+            let (wx, wy) = ((fx[l] & 0xFF) as u32, (fy[l] & 0xFF) as u32);
+            let lower = lerp_packed(corners[0][l], corners[1][l], wx);
+            let upper = lerp_packed(corners[2][l], corners[3][l], wx);
+            out[l] = lerp_packed(lower, upper, wy);
+        }
+        out
     }
 }
 
