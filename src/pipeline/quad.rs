@@ -537,38 +537,38 @@ fn fast_block_body<
 /// (texture × previous, clamped to [0, 1]).
 #[inline(always)]
 fn modulate_by_texture(sampler: &Sampler, [s, t, q]: &[F32s; 3], colors: [&mut F32s; 4]) {
-    let mut projected = [[0.0f32; 3]; LANES];
+    // Projected coordinates, s/q and t/q as `Sampler::project` makes them.
+    let mut ps = [0.0f32; LANES];
+    let mut pt = [0.0f32; LANES];
     for l in 0..LANES {
         let inv = 1.0 / q[l];
-        projected[l] = [s[l] * inv, t[l] * inv, 0.0];
+        ps[l] = s[l] * inv;
+        pt[l] = t[l] * inv;
     }
     let mut lods = [0.0f32; SPAN_WIDTH / 2];
     if sampler.needs_lod() {
         for (k, lod) in lods.iter_mut().enumerate() {
-            let (c, right, up) = (projected[2 * k], projected[2 * k + 1], projected[SPAN_WIDTH + 2 * k]);
-            let ddx = [right[0] - c[0], right[1] - c[1], 0.0];
-            let ddy = [up[0] - c[0], up[1] - c[1], 0.0];
-            *lod = sampler.lod(ddx, ddy, c);
+            let (c, right, up) = (2 * k, 2 * k + 1, SPAN_WIDTH + 2 * k);
+            let ddx = [ps[right] - ps[c], pt[right] - pt[c], 0.0];
+            let ddy = [ps[up] - ps[c], pt[up] - pt[c], 0.0];
+            *lod = sampler.lod(ddx, ddy, [ps[c], pt[c], 0.0]);
         }
     }
-    let [red, green, blue, alpha] = colors;
-    let mut texels = [[0i32; 4]; LANES];
-    if sampler.has_span_form() {
-        let packed = sampler.sample_span(&projected.map(|c| c[0]), &projected.map(|c| c[1]), &lods);
-        for l in 0..LANES {
-            texels[l] = packed[l].to_ne_bytes().map(i32::from);
-        }
+    let packed: U32s = if sampler.has_span_form() {
+        sampler.sample_span(&ps, &pt, &lods)
     } else {
-        for l in 0..LANES {
-            texels[l] = sampler.sample_color8(projected[l], lods[(l % SPAN_WIDTH) / 2]);
-        }
-    }
+        std::array::from_fn(|l| {
+            let texel = sampler.sample_color8([ps[l], pt[l], 0.0], lods[(l % SPAN_WIDTH) / 2]);
+            u32::from_ne_bytes(texel.map(|v| v as u8))
+        })
+    };
+    let [red, green, blue, alpha] = colors;
     for l in 0..LANES {
-        let texel = texels[l].map(unorm8_to_float);
-        red[l] = lanes::clamp01(texel[0] * red[l]);
-        green[l] = lanes::clamp01(texel[1] * green[l]);
-        blue[l] = lanes::clamp01(texel[2] * blue[l]);
-        alpha[l] = lanes::clamp01(texel[3] * alpha[l]);
+        let [r, g, b, a] = packed[l].to_ne_bytes().map(|v| unorm8_to_float(v as i32));
+        red[l] = lanes::clamp01(r * red[l]);
+        green[l] = lanes::clamp01(g * green[l]);
+        blue[l] = lanes::clamp01(b * blue[l]);
+        alpha[l] = lanes::clamp01(a * alpha[l]);
     }
 }
 
