@@ -673,17 +673,7 @@ impl Sampler {
                 continue;
             }
             let (qs, qt) = (lanes.map(|l| s[l]), lanes.map(|l| t[l]));
-            let level = |index: usize| {
-                let level = PotLevel::new(&self.images[index]);
-                match filter {
-                    Filter::Nearest => std::array::from_fn(|i| level.nearest(qs[i], qt[i])),
-                    _ => {
-                        let fx = qs.map(|s| fixed_point(s * level.size[0]));
-                        let fy = qt.map(|t| fixed_point(t * level.size[1]));
-                        level.bilinear_lanes(&fx, &fy)
-                    }
-                }
-            };
+            let level = |index: usize| quad_texels(PotLevel::new(&self.images[index]), filter, &qs, &qt);
             let mut texels: [u32; 4] = level(first);
             if let Some((index, weight)) = second {
                 let far = level(index);
@@ -696,6 +686,19 @@ impl Sampler {
             }
         }
         out
+    }
+}
+
+/// The texels of one quad's four lanes at (s, t) from `level`.
+#[inline(always)]
+fn quad_texels(level: PotLevel, filter: Filter, s: &[f32; 4], t: &[f32; 4]) -> [u32; 4] {
+    match filter {
+        Filter::Nearest => std::array::from_fn(|i| level.nearest(s[i], t[i])),
+        _ => {
+            let fx = s.map(|s| fixed_point(s * level.size[0]));
+            let fy = t.map(|t| fixed_point(t * level.size[1]));
+            level.bilinear_lanes(&fx, &fy)
+        }
     }
 }
 
