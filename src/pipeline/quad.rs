@@ -466,21 +466,28 @@ fn fast_block_body<
                 let mut coords = texture.as_ref().map(|(_, [s, t, q])| [s.at(r), t.at(r), q.at(r)]);
                 if let Some(inv_w) = &inv_w {
                     let inv_w = inv_w.at(r);
+                    let mut w = [0.0; LANES];
                     for l in 0..LANES {
-                        let w = 1.0 / inv_w[l];
-                        if let Some([s, t, q]) = &mut coords {
-                            s[l] *= w;
-                            t[l] *= w;
-                            q[l] *= w;
+                        w[l] = 1.0 / inv_w[l];
+                    }
+                    // One loop per quantity: a branch inside a lane loop turns its
+                    // stores into masked ones, many times slower.
+                    let scale = |v: &mut F32s| {
+                        for l in 0..LANES {
+                            v[l] *= w[l];
                         }
-                        if SOURCE == PERSPECTIVE {
-                            red[l] *= w;
-                            green[l] *= w;
-                            blue[l] *= w;
-                            alpha[l] *= w;
+                    };
+                    if SOURCE == PERSPECTIVE {
+                        for v in [&mut red, &mut green, &mut blue, &mut alpha] {
+                            scale(v);
                         }
-                        if let Some(c) = &mut fog_coordinate {
-                            c[l] *= w;
+                    }
+                    if let Some(c) = &mut fog_coordinate {
+                        scale(c);
+                    }
+                    if let Some(coords) = &mut coords {
+                        for v in coords {
+                            scale(v);
                         }
                     }
                 }
