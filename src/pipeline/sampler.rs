@@ -257,7 +257,8 @@ impl Sampler {
 
     /// λ (§3.8.8) from the derivatives of the projected coordinates along x and y;
     /// `at` is the coordinates themselves (a cube map's major axis scales its face
-    /// coordinates).
+    /// coordinates). Inlined, so that the fast loops' AVX2 forms compile it for AVX2.
+    #[inline(always)]
     pub fn lod(&self, ddx: [f32; 3], ddy: [f32; 3], at: [f32; 3]) -> f32 {
         let (dims, sizes) = if self.target == TextureTarget::CubeMap {
             // Face coordinates are sc/|ma| ∈ [−1, 1] mapped to [0, 1]: the direction's
@@ -673,10 +674,9 @@ impl Sampler {
                 continue;
             }
             let (qs, qt) = (lanes.map(|l| s[l]), lanes.map(|l| t[l]));
-            let level = |index: usize| quad_texels(PotLevel::new(&self.images[index]), filter, &qs, &qt);
-            let mut texels: [u32; 4] = level(first);
+            let mut texels = quad_texels(PotLevel::new(&self.images[first]), filter, &qs, &qt);
             if let Some((index, weight)) = second {
-                let far = level(index);
+                let far = quad_texels(PotLevel::new(&self.images[index]), filter, &qs, &qt);
                 for (texel, far) in texels.iter_mut().zip(far) {
                     *texel = lerp_packed(*texel, far, weight as u32);
                 }
