@@ -201,3 +201,33 @@ fn a_texture_shared_by_two_contexts_draws_on_two_threads() {
     let seen = std::thread::scope(|scope| scope.spawn(|| b.with(draw).unwrap()).join().unwrap());
     assert_eq!(seen[0], [7, 8, 9, 255]);
 }
+
+#[test]
+fn bitmaps_and_pixel_rectangles_are_textured_at_the_raster_coordinates() {
+    context(16)
+        .with(|gl| {
+            pixel_projection(gl, 16.0);
+            texture_2x2(gl, gl::NEAREST);
+            gl.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            // The raster position takes texel (1, 1), white, then (1, 0), green.
+            gl.tex_coord4f(0.75, 0.75, 0.0, 1.0);
+            gl.color4f(0.2, 0.2, 0.2, 1.0);
+            gl.raster_pos4f(2.0, 2.0, 0.0, 1.0);
+            gl.bitmap(8, 1, 0.0, 0.0, 0.0, 0.0, &[0xFF]);
+            assert_eq!(pixel(gl, 3, 2), [255, 255, 255, 255]);
+            gl.tex_coord4f(0.75, 0.25, 0.0, 1.0);
+            gl.raster_pos4f(2.0, 6.0, 0.0, 1.0);
+            gl.pixel_storei(gl::UNPACK_ALIGNMENT, 1);
+            gl.draw_pixels(2, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[9, 9, 9, 255, 9, 9, 9, 255]);
+            assert_eq!(pixel(gl, 3, 6), [0, 255, 0, 255]);
+            // MODULATE: the pixel's colour times the texel.
+            gl.tex_envi(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+            gl.draw_pixels(2, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[200, 200, 200, 255, 9, 9, 9, 255]);
+            assert_eq!(pixel(gl, 2, 6), [0, 200, 0, 255]);
+            gl.disable(gl::TEXTURE_2D);
+            gl.draw_pixels(2, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[200, 100, 50, 255, 9, 9, 9, 255]);
+            assert_eq!(pixel(gl, 2, 6), [200, 100, 50, 255]);
+            assert_eq!(gl.get_error(), gl::NO_ERROR);
+        })
+        .unwrap();
+}

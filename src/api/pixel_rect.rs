@@ -158,7 +158,15 @@ impl Gl {
         let (front, back) = self.draw_targets();
         let raster = &self.state.current.raster;
         let fog = self.fog_stage().map(|fog| (fog, fog.equation.factor(raster.distance)));
-        let mut color = raster.color;
+        // Texturing comes first (§3.8.15), at the raster position's coordinates.
+        let texture = self.texturing().map(|t| {
+            let texels = crate::pipeline::fragment::constant_texels(&t, &raster.texcoords);
+            (t, texels)
+        });
+        let mut color = match &texture {
+            Some((t, texels)) => crate::pipeline::fragment::textured(t, texels, raster.color),
+            None => raster.color,
+        };
         if self.color_sum_applies() {
             for (c, s) in color.iter_mut().zip(&raster.secondary_color[..3]) {
                 *c = (*c + s).clamp(0.0, 1.0);
@@ -174,6 +182,7 @@ impl Gl {
             color: color.map(to_unorm8),
             fog,
             z: raster.position[2],
+            texture,
         }
     }
 

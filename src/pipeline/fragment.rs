@@ -263,11 +263,36 @@ fn shade_textured(
     front_facing: bool,
 ) -> Rgba8 {
     let (primary, secondary) = base_colors(state, v, front_facing);
+    finish(state, textured(texturing, texels, primary), secondary, v)
+}
+
+/// The units' environments in order over `primary` (§3.8.15), `texels` their texture
+/// values by unit.
+#[inline]
+pub fn textured(
+    texturing: &Texturing,
+    texels: &[[f32; 4]; MAX_TEXTURE_UNITS],
+    primary: [f32; 4],
+) -> [f32; 4] {
     let mut c = primary;
     for stage in &texturing.units {
         c = stage.env.apply(stage.unit, texels, primary, c);
     }
-    finish(state, c, secondary, v)
+    c
+}
+
+/// Every unit's texture value at coordinates the same over a whole primitive (a pixel
+/// rectangle's, from the raster position): derivatives 0, so magnified.
+pub fn constant_texels(
+    texturing: &Texturing,
+    coords: &[[f32; 4]; MAX_TEXTURE_UNITS],
+) -> [[f32; 4]; MAX_TEXTURE_UNITS] {
+    let mut texels = [[0.0; 4]; MAX_TEXTURE_UNITS];
+    for stage in &texturing.units {
+        let c = stage.sampler.project(coords[stage.unit]);
+        texels[stage.unit] = stage.sampler.sample(c, stage.sampler.lod([0.0; 3], [0.0; 3], c));
+    }
+    texels
 }
 
 /// Shades one fragment, runs the per-fragment operations and writes it; `derivatives`

@@ -14,7 +14,10 @@
 use super::clear::PixelRect;
 use super::fragment::{self, FragmentState};
 use super::framebuffer::{Framebuffer, Rgba8};
+use super::texenv::Texturing;
 use crate::pipeline::framebuffer::STENCIL_SHIFT;
+use crate::state::enable::MAX_TEXTURE_UNITS;
+use std::sync::Arc;
 
 /// The resolved state of one pixel-rectangle command.
 #[derive(Debug, Clone)]
@@ -29,6 +32,28 @@ pub struct RectState {
     pub fog: Option<(fragment::Fog, f32)>,
     /// The raster position's window z: the depth of bitmap and colour fragments.
     pub z: f32,
+    /// Texturing (§3.8.15, which applies to every fragment), with each unit's texture
+    /// value at the raster position's coordinates: colour fragments go through the
+    /// environments (bitmap and depth fragments' colour has been through them).
+    pub texture: Option<(Arc<Texturing>, [[f32; 4]; MAX_TEXTURE_UNITS])>,
+}
+
+impl RectState {
+    /// A colour fragment of `glDrawPixels` or `glCopyPixels`: textured, then fogged.
+    #[inline]
+    fn color_fragment(&self, c: Rgba8) -> Rgba8 {
+        match (&self.texture, &self.fog) {
+            (None, None) => c,
+            (None, Some((fog, f))) => fog.blend_rgba8(c, *f),
+            (Some((texturing, texels)), fog) => {
+                let mut color = fragment::textured(texturing, texels, c.map(|v| v as f32 / 255.0));
+                if let Some((fog, f)) = fog {
+                    fog.blend(&mut color, *f);
+                }
+                color.map(fragment::to_unorm8)
+            }
+        }
+    }
 }
 
 /// The raster position and `glPixelZoom` factors a rectangle is drawn with.
@@ -103,10 +128,7 @@ pub fn draw_row(
             for x in x0..x1 {
                 match row {
                     Row::Colors(c) => {
-                        let color = match &state.fog {
-                            Some((fog, f)) => fog.blend_rgba8(c[i], *f),
-                            None => c[i],
-                        };
+                        let color = state.color_fragment(c[i]);
                         fragment::process_rgba8(&mut target, &state.fragment, x, y, state.z, true, color);
                     }
                     Row::Depths(d) => {
