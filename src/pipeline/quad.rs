@@ -556,9 +556,8 @@ fn modulate_by_texture(sampler: &Sampler, [s, t, q]: &[F32s; 3], colors: [&mut F
     if sampler.needs_lod() {
         for (k, lod) in lods.iter_mut().enumerate() {
             let (c, right, up) = (2 * k, 2 * k + 1, SPAN_WIDTH + 2 * k);
-            let ddx = [ps[right] - ps[c], pt[right] - pt[c], 0.0];
-            let ddy = [ps[up] - ps[c], pt[up] - pt[c], 0.0];
-            *lod = sampler.lod(ddx, ddy, [ps[c], pt[c], 0.0]);
+            // (Only 2D textures come here: `Sampler::is_fast`.)
+            *lod = sampler.lod_2d([ps[right] - ps[c], pt[right] - pt[c]], [ps[up] - ps[c], pt[up] - pt[c]]);
         }
     }
     let packed: U32s = if sampler.has_span_form() {

@@ -260,14 +260,28 @@ impl Sampler {
     /// coordinates). Inlined, so that the fast loops' AVX2 forms compile it for AVX2.
     #[inline(always)]
     pub fn lod(&self, ddx: [f32; 3], ddy: [f32; 3], at: [f32; 3]) -> f32 {
-        let (dims, sizes) = if self.target == TextureTarget::CubeMap {
-            // Face coordinates are sc/|ma| ∈ [−1, 1] mapped to [0, 1]: the direction's
-            // differences over twice the major axis.
-            let major = at.iter().fold(0.0f32, |m, c| m.max(c.abs()));
-            (3, [self.base_size[0] * 0.5 / major; 3])
-        } else {
-            (self.target.dimensions(), self.base_size)
-        };
+        match self.target {
+            TextureTarget::D2 => self.lod_2d([ddx[0], ddx[1]], [ddy[0], ddy[1]]),
+            TextureTarget::CubeMap => {
+                // Face coordinates are sc/|ma| ∈ [−1, 1] mapped to [0, 1]: the
+                // direction's differences over twice the major axis.
+                let major = at.iter().fold(0.0f32, |m, c| m.max(c.abs()));
+                self.lod_of(ddx, ddy, [self.base_size[0] * 0.5 / major; 3], 3)
+            }
+            _ => self.lod_of(ddx, ddy, self.base_size, self.target.dimensions()),
+        }
+    }
+
+    /// λ of a 2D texture (what [`lod`](Self::lod) computes for one).
+    #[inline(always)]
+    pub fn lod_2d(&self, ddx: [f32; 2], ddy: [f32; 2]) -> f32 {
+        let [w, h, _] = self.base_size;
+        let (x0, x1, y0, y1) = (ddx[0] * w, ddx[1] * h, ddy[0] * w, ddy[1] * h);
+        self.lambda((x0 * x0 + x1 * x1).max(y0 * y0 + y1 * y1))
+    }
+
+    #[inline(always)]
+    fn lod_of(&self, ddx: [f32; 3], ddy: [f32; 3], sizes: [f32; 3], dims: usize) -> f32 {
         let mut rho_x = 0.0;
         let mut rho_y = 0.0;
         for d in 0..dims {
@@ -275,9 +289,16 @@ impl Sampler {
             rho_x += x * x;
             rho_y += y * y;
         }
-        let rho2 = rho_x.max(rho_y);
+        self.lambda(rho_x.max(rho_y))
+    }
+
+    /// λ from ρ²: ½·log2 ρ² plus the biases, then MAX_LOD and MIN_LOD applied in that
+    /// order (MIN_LOD wins when they cross, as in llvmpipe; `min`/`max`, not `clamp`,
+    /// which would panic on crossed or NaN limits).
+    #[inline(always)]
+    fn lambda(&self, rho2: f32) -> f32 {
         let lambda = if rho2.is_finite() && rho2 > 0.0 { 0.5 * fast_log2(rho2) } else { f32::NEG_INFINITY };
-        (lambda + self.lod_bias).clamp(self.min_lod, self.max_lod)
+        (lambda + self.lod_bias).min(self.max_lod).max(self.min_lod)
     }
 
     /// The levels and filter λ selects (§3.8.8–§3.8.9): the first level (an index from
@@ -285,8 +306,10 @@ impl Sampler {
     /// the filter within a level.
     #[inline]
     fn select(&self, lod: f32) -> (usize, Option<(usize, i32)>, Filter) {
-        if lod <= self.switch_point || !self.needs_lod {
-            let filter = if lod <= self.switch_point { self.mag_filter } else { self.min_filter };
+        // A NaN λ (from NaN coordinates or limits) magnifies.
+        let magnify = lod.is_nan() || lod <= self.switch_point;
+        if magnify || !self.needs_lod {
+            let filter = if magnify { self.mag_filter } else { self.min_filter };
             return (0, None, filter);
         }
         let q = self.levels - 1;
@@ -935,6 +958,22 @@ mod tests {
         let biased =
             Sampler::new(TextureTarget::D2, &texture(chain, TextureParams::default()), 100.0).unwrap();
         assert_eq!(biased.lod([0.5, 0.0, 0.0], [0.0; 3], [0.0; 3]), 1.0 + MAX_TEXTURE_LOD_BIAS);
+        // Crossed or NaN limits do not panic: MIN_LOD wins, a NaN limit is ignored.
+        let mut data = texture(vec![level(4, 4, vec![[1; 4]; 16])], nearest());
+        data.params.min_lod = 5.0;
+        data.params.max_lod = 2.0;
+        let crossed = Sampler::new(TextureTarget::D2, &data, 0.0).unwrap();
+        assert_eq!(crossed.lod([0.25, 0.0, 0.0], [0.0; 3], [0.0; 3]), 5.0);
+        data.params.min_lod = f32::NAN;
+        data.params.max_lod = f32::NAN;
+        for filter in [Filter::NearestMipmapNearest, Filter::LinearMipmapLinear, Filter::Nearest] {
+            data.params.min_filter = filter;
+            data.params.max_level = 0;
+            let nan = Sampler::new(TextureTarget::D2, &data, f32::NAN).unwrap();
+            let lod = nan.lod([0.25, 0.0, 0.0], [0.0; 3], [0.0; 3]);
+            assert_eq!(nan.sample([0.5, 0.5, 0.0], lod), [1.0 / 255.0; 4]);
+            assert_eq!(nan.sample([0.5, 0.5, 0.0], f32::NAN), [1.0 / 255.0; 4]);
+        }
     }
 
     #[test]
