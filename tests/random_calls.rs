@@ -218,6 +218,11 @@ const CAPS: &[GLenum] = &[
     gl::COLOR_LOGIC_OP,
     gl::DITHER,
     gl::TEXTURE_2D,
+    gl::TEXTURE_1D,
+    gl::TEXTURE_3D,
+    gl::TEXTURE_CUBE_MAP,
+    gl::POINT_SPRITE,
+    gl::TEXTURE_GEN_S,
 ];
 
 const CLIENT_CAPS: &[GLenum] = &[
@@ -1436,9 +1441,31 @@ fn gen_texture(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
                 gl::GENERATE_MIPMAP,
                 gl::TEXTURE_COMPARE_FUNC,
                 gl::FOG_MODE,
+                gl::TEXTURE_MAG_FILTER,
+                gl::TEXTURE_WRAP_S,
+                gl::TEXTURE_MIN_LOD,
+                gl::TEXTURE_MAX_LOD,
+                gl::TEXTURE_MAX_LEVEL,
+                gl::TEXTURE_LOD_BIAS,
+                gl::TEXTURE_COMPARE_MODE,
+                gl::DEPTH_TEXTURE_MODE,
             ]);
-            let value =
-                rng.pick(&[-1, 0, 1, gl::LINEAR as GLint, gl::CLAMP_TO_BORDER as GLint, gl::LEQUAL as GLint]);
+            let value = rng.pick(&[
+                -1,
+                0,
+                1,
+                1000,
+                -1000,
+                i32::MAX,
+                gl::LINEAR as GLint,
+                gl::NEAREST_MIPMAP_NEAREST as GLint,
+                gl::LINEAR_MIPMAP_LINEAR as GLint,
+                gl::CLAMP_TO_BORDER as GLint,
+                gl::MIRRORED_REPEAT as GLint,
+                gl::LEQUAL as GLint,
+                gl::COMPARE_R_TO_TEXTURE as GLint,
+                gl::INTENSITY as GLint,
+            ]);
             let desc = format!("glTexParameteriv({target:#x}, {pname:#x}, {value})");
             plan(desc, E | V | O, move |gl, _| gl.tex_parameteriv(target, pname, &[value; 4]))
         }
@@ -1451,8 +1478,17 @@ fn gen_texture(rng: &mut Rng, _: &mut Env, _: &mut Gl) -> Planned {
                 (gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS),
                 (gl::TEXTURE_2D, gl::TEXTURE_ENV_MODE),
             ]);
-            let value =
-                rng.pick(&[0.0, 2.0, 3.0, gl::MODULATE as f32, gl::DOT3_RGBA as f32, gl::CONSTANT as f32]);
+            let value = rng.pick(&[
+                0.0,
+                2.0,
+                3.0,
+                gl::MODULATE as f32,
+                gl::DOT3_RGBA as f32,
+                gl::CONSTANT as f32,
+                f32::NAN,
+                f32::INFINITY,
+                -1e30,
+            ]);
             let desc = format!("glTexEnvf({target:#x}, {pname:#x}, {value})");
             plan(desc, E | V, move |gl, _| gl.tex_envf(target, pname, value))
         }
