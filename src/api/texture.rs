@@ -1261,7 +1261,7 @@ impl Gl {
         }
         let r = (|| {
             let t = bind_target(target).ok_or_else(|| GlError::invalid_enum(CALL, "target", target))?;
-            let needed = if pname == gl::TEXTURE_BORDER_COLOR { 4 } else { 1 };
+            let needed = Self::tex_parameter_len(pname);
             if values.len() < needed {
                 return Err(GlError::invalid_value(CALL, "too few values"));
             }

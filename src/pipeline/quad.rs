@@ -409,12 +409,15 @@ fn fast_block_body<
     let fog_plane = fog.map(|_| BlockPlane::new(&tri.varyings[slot::FOG], fx0, fy0));
     let smooth = |k: usize| BlockPlane::new(&tri.varyings[slot::COLOR + k], fx0, fy0);
     let rgba = (SOURCE != FLAT).then(|| [smooth(0), smooth(1), smooth(2), smooth(3)]);
-    // 1/w divides the colours of a perspective triangle, and under fog the fog
-    // coordinate of any triangle with unequal w (a flat one's too).
-    let texture = fast_texture(s).map(|unit| {
+    // Unit 0's s, t and q: `Kernel::select` took a fast loop for texturing only when
+    // `fast_texture` holds (decided per draw, so not asked again here).
+    let texture = s.texturing.as_deref().map(|t| {
+        debug_assert!(fast_texture(s).is_some());
         let plane = |k: usize| BlockPlane::new(&tri.varyings[slot::TEXCOORD0 + k], fx0, fy0);
-        (&unit.sampler, [plane(0), plane(1), plane(3)])
+        (&t.units[0].sampler, [plane(0), plane(1), plane(3)])
     });
+    // 1/w divides the colours of a perspective triangle, under fog the fog coordinate of
+    // any triangle with unequal w (a flat one's too), and the texture coordinates.
     let inv_w = match tri.inv_w {
         Some(p) if SOURCE == PERSPECTIVE || (FOG && SOURCE == FLAT) || texture.is_some() => {
             Some(BlockPlane::new(&p, fx0, fy0))

@@ -372,24 +372,17 @@ impl Sampler {
         let (face, c) = self.face_coords(c);
         let images = &self.images[face * self.levels..][..self.levels];
         let (first, second, filter) = self.select(lod);
-        let mut color = self.color(&images[first], filter, c);
-        if let Some((level, weight)) = second {
-            let other = self.color(&images[level], filter, c);
-            for (a, b) in color.iter_mut().zip(other) {
-                *a = lerp8(*a, b, weight);
-            }
-        }
-        color
+        let near = self.color(&images[first], filter, c);
+        unpack(match second {
+            Some((level, weight)) => lerp_packed(near, self.color(&images[level], filter, c), weight as u32),
+            None => near,
+        })
     }
 
     /// Whether the fast loops can sample this texture: a 2D colour texture whose wrap
     /// modes never read the border colour.
     pub fn is_fast(&self) -> bool {
-        self.target == TextureTarget::D2
-            && self.depth.is_none()
-            && self.wrap[..2]
-                .iter()
-                .all(|w| matches!(w, Wrap::Repeat | Wrap::ClampToEdge | Wrap::MirroredRepeat))
+        self.plain_2d && self.depth.is_none()
     }
 
     /// The face a cube-map direction selects and its (s, t) in the face (table 3.19);
@@ -434,17 +427,17 @@ impl Sampler {
     /// One colour level filtered NEAREST or LINEAR (§3.8.8) at `c`, 8-bit components.
     /// Texels are handled packed, four bytes in a `u32`, and lerped all at once.
     #[inline]
-    fn color(&self, image: &MipImage, filter: Filter, c: [f32; 3]) -> [i32; 4] {
-        let Texels::Color(texels) = &image.level.texels else { return [0; 4] };
+    fn color(&self, image: &MipImage, filter: Filter, c: [f32; 3]) -> u32 {
+        let Texels::Color(texels) = &image.level.texels else { return 0 };
         if self.plain_2d && image.border == [0; 3] {
-            return unpack(plain_2d(texels, image, self.wrap, filter, c));
+            return plain_2d(texels, image, self.wrap, filter, c);
         }
         let [x, y, z] = self.footprint(image, filter, c);
         let border = u32::from_ne_bytes(self.border_color);
         let fetch =
             |i: i32, j: i32, k: i32| image.index(i, j, k).map_or(border, |at| u32::from_ne_bytes(texels[at]));
         if filter == Filter::Nearest {
-            return unpack(fetch(x.0, y.0, z.0));
+            return fetch(x.0, y.0, z.0);
         }
         // The 2 (1D), 4 (2D) or 8 (3D) texels around the sample point, lerped in x, then
         // y, then z.
@@ -456,9 +449,9 @@ impl Sampler {
         };
         let near = plane(z.0);
         if self.target.dimensions() < 3 {
-            return unpack(near);
+            return near;
         }
-        unpack(lerp_packed(near, plane(z.1), wz))
+        lerp_packed(near, plane(z.1), wz)
     }
 
     /// One depth level filtered at `c`: each texel compared on its own (§3.8.14), then
@@ -523,12 +516,6 @@ pub fn fast_log2(x: f32) -> f32 {
 #[inline(always)]
 pub fn unorm8_to_float(v: i32) -> f32 {
     v as f32 * (1.0 / 255.0)
-}
-
-/// a + (b − a)·w/256 for 8-bit values and an 8-bit weight.
-#[inline]
-fn lerp8(a: i32, b: i32, weight: i32) -> i32 {
-    a + (((b - a) * weight) >> 8)
 }
 
 /// ⌊v⌋ as an integer, saturating (NaN to 0): a truncation and a compare, where
@@ -839,6 +826,12 @@ mod tests {
             data.set_level(0, i, Some(l));
         }
         data
+    }
+
+    /// a + (b − a)·w/256 for 8-bit values and an 8-bit weight.
+    #[inline]
+    fn lerp8(a: i32, b: i32, weight: i32) -> i32 {
+        a + (((b - a) * weight) >> 8)
     }
 
     fn nearest() -> TextureParams {

@@ -34,6 +34,7 @@ use super::Fragment;
 use crate::pipeline::clear::PixelRect;
 use crate::pipeline::vertex::slot;
 use crate::pipeline::viewport::WindowVertex;
+use crate::state::enable::MAX_TEXTURE_UNITS;
 
 /// The largest point width drawn (`GL_ALIASED_POINT_SIZE_RANGE`'s maximum).
 pub const MAX_WIDTH: u32 = 255;
@@ -74,7 +75,7 @@ impl PointSprite {
     pub fn apply(&self, f: &mut Fragment, x: f32, y: f32, size: f32) {
         let s = 0.5 + (f.x as f32 + 0.5 - x) / size;
         let t = 0.5 + self.t_sign() * (f.y as f32 + 0.5 - y) / size;
-        for unit in (0..8).filter(|u| self.units & (1 << u) != 0) {
+        for unit in (0..MAX_TEXTURE_UNITS).filter(|u| self.units & (1 << u) != 0) {
             let at = slot::TEXCOORD0 + 4 * unit;
             f.varyings[at..at + 4].copy_from_slice(&[s, t, 0.0, 1.0]);
         }
@@ -82,9 +83,9 @@ impl PointSprite {
 
     /// The replaced coordinates' derivatives along x and y (s and t step 1/size per
     /// pixel), per unit, for λ.
-    pub fn derivatives(&self, size: f32) -> ([[f32; 3]; 8], [[f32; 3]; 8]) {
-        let (mut ddx, mut ddy) = ([[0.0; 3]; 8], [[0.0; 3]; 8]);
-        for unit in (0..8).filter(|u| self.units & (1 << u) != 0) {
+    pub fn derivatives(&self, size: f32) -> ([[f32; 3]; MAX_TEXTURE_UNITS], [[f32; 3]; MAX_TEXTURE_UNITS]) {
+        let (mut ddx, mut ddy) = ([[0.0; 3]; MAX_TEXTURE_UNITS], [[0.0; 3]; MAX_TEXTURE_UNITS]);
+        for unit in (0..MAX_TEXTURE_UNITS).filter(|u| self.units & (1 << u) != 0) {
             ddx[unit] = [1.0 / size, 0.0, 0.0];
             ddy[unit] = [0.0, self.t_sign() / size, 0.0];
         }
